@@ -5,9 +5,11 @@ add_library(crowd_engine STATIC
   camera.cpp
   commands.cpp
   context.cpp
+  crowd_gpu_data.cpp
   crowd_renderer.cpp
   image.cpp
   memory.cpp
+  overlay_lines.cpp
   pipeline.cpp
   png_file.cpp
   render_target.cpp

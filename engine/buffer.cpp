@@ -29,6 +29,11 @@ Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usa
   memory_ = allocate_memory(context, requirements, use, &flags);
   context.name(memory_.get(), debug_name + ".memory");
   CROWD_VK(vkBindBufferMemory(context.device(), buffer, memory_.get(), 0));
+  if (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) {
+    VkBufferDeviceAddressInfo address{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
+    address.buffer = buffer;
+    address_ = vkGetBufferDeviceAddress(context.device(), &address);
+  }
   const bool mappable = (flags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) && (flags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
   if (mappable && !(use == MemoryUse::DeviceLocal && context.force_staging())) {
     void* pointer = nullptr;
@@ -41,7 +46,8 @@ Buffer::Buffer(Buffer&& other) noexcept
     : memory_(std::move(other.memory_)),
       buffer_(std::move(other.buffer_)),
       size_(std::exchange(other.size_, 0)),
-      mapped_(std::exchange(other.mapped_, nullptr)) {}
+      mapped_(std::exchange(other.mapped_, nullptr)),
+      address_(std::exchange(other.address_, 0)) {}
 
 Buffer& Buffer::operator=(Buffer&& other) noexcept {
   if (this != &other) {
@@ -49,6 +55,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
     memory_ = std::move(other.memory_);
     size_ = std::exchange(other.size_, 0);
     mapped_ = std::exchange(other.mapped_, nullptr);
+    address_ = std::exchange(other.address_, 0);
   }
   return *this;
 }

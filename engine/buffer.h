@@ -23,6 +23,8 @@ class Buffer {
 
   VkBuffer get() const { return buffer_.get(); }
   VkDeviceSize size() const { return size_; }
+  // The buffer's device address; it needs VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT.
+  VkDeviceAddress address() const { return address_; }
   // Host pointer to the whole buffer, or nullptr when its memory is not host-visible.
   std::byte* mapped() const { return mapped_; }
 
@@ -35,6 +37,7 @@ class Buffer {
   UniqueHandle<VkBuffer> buffer_;
   VkDeviceSize size_ = 0;
   std::byte* mapped_ = nullptr;
+  VkDeviceAddress address_ = 0;
 };
 
 // Copies `bytes` into `destination`: directly when it is mapped, else through a staging buffer

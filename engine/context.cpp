@@ -52,10 +52,13 @@ std::optional<std::string> unsuitable(VkPhysicalDevice device, std::uint32_t* qu
       std::to_string(VK_API_VERSION_MAJOR(properties.apiVersion)) + "." +
       std::to_string(VK_API_VERSION_MINOR(properties.apiVersion)) + ", 1.3 is required";
   VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
+  VkPhysicalDeviceVulkan12Features features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &features13};
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features12};
   vkGetPhysicalDeviceFeatures2(device, &features);
   if (!features13.dynamicRendering || !features13.synchronization2 || !features13.maintenance4)
     return std::string("lacks dynamicRendering, synchronization2 or maintenance4");
+  // The per-character arrays are reached by device address (shaders/shared/gpu_types.h).
+  if (!features12.bufferDeviceAddress) return std::string("lacks bufferDeviceAddress");
   std::uint32_t count = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
   std::vector<VkQueueFamilyProperties> families(count);
@@ -221,7 +224,9 @@ void Context::create_device() {
   features13.dynamicRendering = VK_TRUE;
   features13.synchronization2 = VK_TRUE;
   features13.maintenance4 = VK_TRUE;
-  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
+  VkPhysicalDeviceVulkan12Features features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &features13};
+  features12.bufferDeviceAddress = VK_TRUE;
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features12};
 
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
   info.queueCreateInfoCount = 1;

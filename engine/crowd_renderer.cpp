@@ -12,6 +12,7 @@
 #include "engine/barriers.h"
 #include "engine/camera.h"
 #include "engine/commands.h"
+#include "engine/overlay_lines.h"
 #include "engine/pipeline.h"
 #include "engine/vulkan_error.h"
 #include "retarget/input_error.h"
@@ -27,25 +28,26 @@ constexpr std::uint32_t kCapsulesPerInstance = 256;
 
 enum TimestampIndex : std::uint32_t { kFrameBegin, kComputeEnd, kRenderEnd, kTimestampCount };
 
-std::uint32_t pack_color(glm::vec3 linear_rgb) {
-  return glm::packUnorm4x8(glm::vec4(glm::clamp(linear_rgb, 0.0f, 1.0f), 1.0f));
-}
 
 // The crowd is the user's choice, so a crowd this device cannot hold is an InputError (exit 2)
-// with the numbers, checked before anything is allocated: one binding's range, the total against
-// the largest device-local heap, and the dispatch size.
+// with the numbers, checked before anything is allocated: each buffer against the device's
+// largest buffer (they are read by device address, so no binding range applies), the total
+// against the largest device-local heap, and the dispatch size.
 void check_crowd_fits(const Context& context, std::uint32_t characters, std::initializer_list<VkDeviceSize> buffers) {
   const auto& limits = context.properties().limits;
   const auto too_many = [&](const std::string& why) {
     return retarget::InputError(std::to_string(characters) + " characters are too many for " +
                                 context.facts().name + ": " + why);
   };
+  VkPhysicalDeviceMaintenance4Properties maintenance4{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_PROPERTIES};
+  VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &maintenance4};
+  vkGetPhysicalDeviceProperties2(context.physical_device(), &properties);
   VkDeviceSize total = 0;
   for (VkDeviceSize bytes : buffers) {
     total += bytes;
-    if (bytes > limits.maxStorageBufferRange)
+    if (bytes > maintenance4.maxBufferSize)
       throw too_many("one of their buffers needs " + std::to_string(bytes >> 20) + " MiB, more than the " +
-                     std::to_string(limits.maxStorageBufferRange >> 20) + " MiB a storage buffer may span");
+                     std::to_string(maintenance4.maxBufferSize >> 20) + " MiB a buffer may hold");
   }
   VkDeviceSize largest_heap = 0;
   const auto& memory = context.memory_properties();
@@ -61,36 +63,42 @@ void check_crowd_fits(const Context& context, std::uint32_t characters, std::ini
                    std::to_string(limits.maxComputeWorkGroupCount[0]));
 }
 
-}  // namespace
-
-glm::vec4 rest_bounding_sphere(const retarget::Skeleton& skeleton) {
-  const auto positions = skeleton.rest_positions();
-  glm::vec3 lo(1e30f), hi(-1e30f);
-  float widest = 0.0f;
-  for (std::size_t j = 0; j < positions.size(); ++j) {
-    lo = glm::min(lo, positions[j]);
-    hi = glm::max(hi, positions[j]);
-    widest = std::max({widest, skeleton.joints[j].radius, skeleton.joint_sphere_radius(static_cast<int>(j))});
-  }
-  const glm::vec3 center = 0.5f * (lo + hi);
-  float radius = 0.0f;
-  for (const auto& p : positions) radius = std::max(radius, glm::length(p - center));
-  return {center, radius + widest};
+template <typename T>
+VkDeviceSize bytes_of(const std::vector<T>& v) {
+  return std::max<VkDeviceSize>(16, v.size() * sizeof(T));
 }
+
+}  // namespace
 
 CrowdRenderer::CrowdRenderer(Context& context, const retarget::Scene& scene,
                              std::span<const retarget::Character> characters, VkExtent2D extent,
                              CrowdRendererOptions options)
-    : context_(context), scene_(scene), options_(options) {
-  const auto& skeleton = scene.characters.skeleton;
+    : context_(context), scene_(scene), options_(options), motion_(scene) {
   character_count_ = static_cast<std::uint32_t>(characters.size());
-  joint_count_ = static_cast<std::uint32_t>(skeleton.joints.size());
-  capsules_per_character_ = joint_count_ - 1;  // one per bone; joint spheres ride on bones
+  group_count_ = std::max<std::uint32_t>(1, (character_count_ + CROWD_POSE_GROUP_SIZE - 1) / CROWD_POSE_GROUP_SIZE);
+  for (const auto& kind : scene.characters.kinds)
+    max_bones_ = std::max(max_bones_, static_cast<std::uint32_t>(kind.skeleton.joints.size() - 1));
+  // Sizes first, from the counts alone: a crowd too large for the device must fail before
+  // minutes of packing.
+  std::uint64_t joints = 0, drives = 0;
+  for (const auto& c : characters) {
+    joints += scene.characters.kinds[static_cast<std::size_t>(c.kind)].skeleton.joints.size();
+    drives += motion_.drives(c.kind).size();
+  }
+  if (joints > 0xffffffffull)
+    throw retarget::InputError(std::to_string(character_count_) + " characters have more than 2^32 joints in all");
+  check_crowd_fits(context_, character_count_,
+                   {VkDeviceSize{character_count_} * sizeof(gpu::CharacterGpu), joints * sizeof(float),
+                    joints * sizeof(gpu::vec4), (joints - character_count_) * sizeof(gpu::CapsuleInstance),
+                    drives * sizeof(gpu::DriveGpu), drives * sizeof(gpu::DriveResultGpu)});
+  data_ = pack_crowd(scene, motion_, characters);
 
   target_ = std::make_unique<RenderTarget>(context, extent, "crowd.target");
-  create_buffers(characters);
+  create_buffers();
   create_pipelines();
   create_descriptors();
+  if (!scene.overlays.characters.empty() && scene.motion.enabled)
+    overlays_ = std::make_unique<OverlayLines>(context, scene, motion_, characters, set_layout_.get());
   recorder_ = std::make_unique<CommandRecorder>(context, "crowd.frame");
   fence_ = std::make_unique<Fence>(context, false, "crowd.frame.fence");
   timestamps_ = std::make_unique<Timestamps>(context, kTimestampCount, "crowd.timestamps");
@@ -104,77 +112,70 @@ CrowdRenderer::~CrowdRenderer() {
   if (descriptor_set_) vkFreeDescriptorSets(context_.device(), descriptor_pool_.get(), 1, &descriptor_set_);
 }
 
-void CrowdRenderer::create_buffers(std::span<const retarget::Character> characters) {
-  const auto& skeleton = scene_.characters.skeleton;
-  const VkDeviceSize capsule_bytes =
-      VkDeviceSize{character_count_} * capsules_per_character_ * sizeof(gpu::CapsuleInstance);
-  const VkDeviceSize joint_bytes = VkDeviceSize{character_count_} * joint_count_ * sizeof(gpu::vec4);
-  const VkDeviceSize character_bytes = VkDeviceSize{character_count_} * sizeof(gpu::CharacterGpu);
-  check_crowd_fits(context_, character_count_, {capsule_bytes, joint_bytes, character_bytes});
-
-  std::vector<gpu::SkeletonJoint> joints(joint_count_);
-  for (std::uint32_t j = 0; j < joint_count_; ++j) {
-    const auto& joint = skeleton.joints[j];
-    joints[j].rest_offset = joint.rest_offset;
-    joints[j].radius = joint.radius;
-    joints[j].parent = joint.parent;
-    joints[j].color_rgba8 = joint.color ? pack_color(*joint.color) : 0u;
-    joints[j].sphere_radius = skeleton.joint_sphere_radius(static_cast<int>(j));
-  }
-  // The root has no bone ending at it: its first child's bone draws its sphere.
-  for (std::uint32_t j = 1; j < joint_count_; ++j)
-    if (joints[j].parent == 0) {
-      joints[j].draws_parent_sphere = 1;
-      break;
-    }
-  std::vector<gpu::CharacterGpu> gpu_characters(character_count_);
-  for (std::uint32_t c = 0; c < character_count_; ++c) {
-    gpu_characters[c].position = characters[c].position;
-    gpu_characters[c].yaw = characters[c].yaw;
-    gpu_characters[c].tint = characters[c].tint;
-    gpu_characters[c].scale = characters[c].scale;
-  }
+void CrowdRenderer::create_buffers() {
   // Index pattern of one chunk of quads: corners 0-1-2 and 2-1-3 of each quad.
   std::vector<std::uint32_t> indices(kCapsulesPerInstance * 6);
   for (std::uint32_t q = 0; q < kCapsulesPerInstance; ++q) {
     const std::uint32_t pattern[6] = {0, 1, 2, 2, 1, 3};
     for (int k = 0; k < 6; ++k) indices[q * 6 + k] = q * 4 + pattern[k];
   }
-
   constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  constexpr VkBufferUsageFlags kAddressed = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
+  const auto device_buffer = [&](VkDeviceSize bytes, VkBufferUsageFlags usage, const char* name) {
+    return Buffer(context_, std::max<VkDeviceSize>(16, bytes), usage, MemoryUse::DeviceLocal, name);
+  };
   frame_buffer_ = Buffer(context_, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload,
                          "crowd.frame_uniforms");
-  skeleton_buffer_ = Buffer(context_, joints.size() * sizeof(gpu::SkeletonJoint), kStorage, MemoryUse::DeviceLocal,
-                            "crowd.skeleton");
-  character_buffer_ = Buffer(context_, std::max<VkDeviceSize>(1, gpu_characters.size()) * sizeof(gpu::CharacterGpu),
-                             kStorage, MemoryUse::DeviceLocal, "crowd.characters");
-  joints_world_buffer_ = Buffer(context_, std::max<VkDeviceSize>(16, joint_bytes), kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                MemoryUse::DeviceLocal, "crowd.joints_world");
-  capsule_buffer_ = Buffer(context_, std::max<VkDeviceSize>(32, capsule_bytes), kStorage, MemoryUse::DeviceLocal,
-                           "crowd.capsules");
-  index_buffer_ = Buffer(context_, indices.size() * sizeof(std::uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                         MemoryUse::DeviceLocal, "crowd.capsule_indices");
-  draw_args_buffer_ = Buffer(context_, sizeof(gpu::DrawArgs),
-                             kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                             MemoryUse::DeviceLocal, "crowd.draw_args");
+  motion_buffer_ = device_buffer(sizeof(gpu::MotionUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "crowd.motion");
+  skeleton_buffer_ = device_buffer(bytes_of(data_.skeleton), kStorage, "crowd.skeleton");
+  kind_buffer_ = device_buffer(bytes_of(data_.kinds), kStorage, "crowd.kinds");
+  chain_joint_buffer_ = device_buffer(bytes_of(data_.chain_joints), kStorage, "crowd.chain_joints");
+  curve_buffer_ = device_buffer(bytes_of(data_.curve), kStorage, "crowd.curve");
+  character_buffer_ = device_buffer(bytes_of(data_.characters), kAddressed, "crowd.characters");
+  bone_scale_buffer_ = device_buffer(bytes_of(data_.bone_scales), kAddressed, "crowd.bone_scales");
+  drive_buffer_ = device_buffer(bytes_of(data_.drives), kAddressed, "crowd.drives");
+  joints_world_buffer_ = device_buffer(data_.joint_count * sizeof(gpu::vec4), kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                       "crowd.joints_world");
+  drive_result_buffer_ = device_buffer(data_.drive_count * sizeof(gpu::DriveResultGpu),
+                                       kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "crowd.drive_results");
+  capsule_buffer_ = device_buffer(data_.bone_count * sizeof(gpu::CapsuleInstance), kAddressed, "crowd.capsules");
+  index_buffer_ = device_buffer(indices.size() * sizeof(std::uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                                "crowd.capsule_indices");
+  draw_args_buffer_ = device_buffer(sizeof(gpu::DrawArgs),
+                                    kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                    "crowd.draw_args");
+  stats_buffer_ = device_buffer(VkDeviceSize{group_count_} * sizeof(gpu::StatsPartial),
+                                kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "crowd.stats");
   draw_args_readback_ = Buffer(context_, sizeof(gpu::DrawArgs), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback,
                                "crowd.draw_args.readback");
-  upload(context_, skeleton_buffer_, std::as_bytes(std::span(joints)));
-  if (!gpu_characters.empty()) upload(context_, character_buffer_, std::as_bytes(std::span(gpu_characters)));
-  upload(context_, index_buffer_, std::as_bytes(std::span(indices)));
+  stats_readback_ = Buffer(context_, stats_buffer_.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback,
+                           "crowd.stats.readback");
+  upload(context_, motion_buffer_, std::as_bytes(std::span(&data_.motion, 1)));
+  const auto upload_vector = [&](Buffer& buffer, const auto& values) {
+    if (!values.empty()) upload(context_, buffer, std::as_bytes(std::span(values)));
+  };
+  upload_vector(skeleton_buffer_, data_.skeleton);
+  upload_vector(kind_buffer_, data_.kinds);
+  upload_vector(chain_joint_buffer_, data_.chain_joints);
+  upload_vector(curve_buffer_, data_.curve);
+  upload_vector(character_buffer_, data_.characters);
+  upload_vector(bone_scale_buffer_, data_.bone_scales);
+  upload_vector(drive_buffer_, data_.drives);
+  upload_vector(index_buffer_, indices);
 }
 
 void CrowdRenderer::create_pipelines() {
   constexpr VkShaderStageFlags kAll = VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-  const std::array<VkDescriptorSetLayoutBinding, 6> bindings{{
+  constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
+  const std::array<VkDescriptorSetLayoutBinding, 8> bindings{{
       {CROWD_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kAll, nullptr},
-      {CROWD_BINDING_SKELETON, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-      {CROWD_BINDING_CHARACTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-      {CROWD_BINDING_JOINTS_WORLD, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-      {CROWD_BINDING_CAPSULES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
-       VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_VERTEX_BIT, nullptr},
-      {CROWD_BINDING_DRAW_ARGS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
-       VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+      {CROWD_BINDING_MOTION, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kCompute, nullptr},
+      {CROWD_BINDING_SKELETON, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kCompute, nullptr},
+      {CROWD_BINDING_KINDS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kCompute, nullptr},
+      {CROWD_BINDING_CHAIN_JOINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kCompute, nullptr},
+      {CROWD_BINDING_CURVE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kCompute, nullptr},
+      {CROWD_BINDING_DRAW_ARGS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kCompute | VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+      {CROWD_BINDING_STATS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kCompute, nullptr},
   }};
   set_layout_ = create_descriptor_set_layout(context_, bindings, "crowd.set_layout");
   const VkDescriptorSetLayout set_layout = set_layout_.get();
@@ -195,8 +196,8 @@ void CrowdRenderer::create_pipelines() {
 }
 
 void CrowdRenderer::create_descriptors() {
-  const std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
-                                                   {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5}}};
+  const std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
+                                                   {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6}}};
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool_info.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;  // see ~CrowdRenderer
   pool_info.maxSets = 1;
@@ -215,30 +216,32 @@ void CrowdRenderer::create_descriptors() {
   CROWD_VK(vkAllocateDescriptorSets(context_.device(), &info, &descriptor_set_));
   context_.name(descriptor_set_, "crowd.descriptor_set");
 
-  const std::array<std::pair<std::uint32_t, const Buffer*>, 6> buffers{{
+  const std::array<std::pair<std::uint32_t, const Buffer*>, 8> buffers{{
       {CROWD_BINDING_FRAME, &frame_buffer_},
+      {CROWD_BINDING_MOTION, &motion_buffer_},
       {CROWD_BINDING_SKELETON, &skeleton_buffer_},
-      {CROWD_BINDING_CHARACTERS, &character_buffer_},
-      {CROWD_BINDING_JOINTS_WORLD, &joints_world_buffer_},
-      {CROWD_BINDING_CAPSULES, &capsule_buffer_},
+      {CROWD_BINDING_KINDS, &kind_buffer_},
+      {CROWD_BINDING_CHAIN_JOINTS, &chain_joint_buffer_},
+      {CROWD_BINDING_CURVE, &curve_buffer_},
       {CROWD_BINDING_DRAW_ARGS, &draw_args_buffer_},
+      {CROWD_BINDING_STATS, &stats_buffer_},
   }};
-  std::array<VkDescriptorBufferInfo, 6> infos{};
-  std::array<VkWriteDescriptorSet, 6> writes{};
+  std::array<VkDescriptorBufferInfo, 8> infos{};
+  std::array<VkWriteDescriptorSet, 8> writes{};
   for (std::size_t i = 0; i < buffers.size(); ++i) {
+    const bool uniform = buffers[i].first == CROWD_BINDING_FRAME || buffers[i].first == CROWD_BINDING_MOTION;
     infos[i] = {buffers[i].second->get(), 0, VK_WHOLE_SIZE};
     writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     writes[i].dstSet = descriptor_set_;
     writes[i].dstBinding = buffers[i].first;
     writes[i].descriptorCount = 1;
-    writes[i].descriptorType = buffers[i].first == CROWD_BINDING_FRAME ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                                                       : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[i].descriptorType = uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writes[i].pBufferInfo = &infos[i];
   }
   vkUpdateDescriptorSets(context_.device(), static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
 }
 
-void CrowdRenderer::write_frame_uniforms() {
+void CrowdRenderer::write_frame_uniforms(int frame_index) {
   const VkExtent2D extent = target_->extent();
   const auto camera = camera_matrices(scene_.camera, static_cast<float>(extent.width) / static_cast<float>(extent.height));
   const auto& light = scene_.light;
@@ -248,15 +251,27 @@ void CrowdRenderer::write_frame_uniforms() {
   u.projection = camera.projection;
   u.view_projection = camera.view_projection;
   std::copy(camera.frustum.begin(), camera.frustum.end(), u.frustum);
-  u.camera_position = glm::vec4(scene_.camera.position, 1.0f);
+  // w: pixels per unit of tan(angle off the view axis), to turn a sphere's angular size into
+  // its projected radius for the level of detail.
+  const float pixels_per_tan = static_cast<float>(extent.height) / (2.0f * std::tan(0.5f * scene_.camera.fov_y));
+  u.camera_position = glm::vec4(scene_.camera.position, pixels_per_tan);
   u.light_direction = glm::vec4(glm::normalize(light.direction), light.ambient);
   u.light_color = glm::vec4(light.color, light.intensity);
   u.sky_color = glm::vec4(light.sky_color, 0.0f);
   u.ground_color = glm::vec4(ground.color, ground.size);
   u.grid_color = glm::vec4(ground.grid_color, ground.grid_spacing);
   u.background = glm::vec4(scene_.render.background, 0.0f);
-  u.skeleton_bounds = rest_bounding_sphere(scene_.characters.skeleton);
-  u.counts = glm::uvec4(character_count_, joint_count_, capsules_per_character_, kCapsulesPerInstance);
+  u.time = glm::vec4(retarget::frame_seconds(scene_.render, frame_index), scene_.render.lod_pixels, 0.0f, 0.0f);
+  u.counts = glm::uvec4(character_count_, scene_.motion.enabled ? 1u : 0u, 0u, kCapsulesPerInstance);
+  const auto split = [](VkDeviceAddress a) {
+    return glm::uvec2(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(a >> 32));
+  };
+  const auto pair = [&](const Buffer& x, const Buffer& y) {
+    return glm::uvec4(split(x.address()), split(y.address()));
+  };
+  u.addresses[0] = pair(character_buffer_, bone_scale_buffer_);
+  u.addresses[1] = pair(drive_buffer_, joints_world_buffer_);
+  u.addresses[2] = pair(drive_result_buffer_, capsule_buffer_);
   frame_buffer_.write(std::as_bytes(std::span(&u, 1)));
 }
 
@@ -280,7 +295,7 @@ void CrowdRenderer::record(VkCommandBuffer cmd) {
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout_.get(), 0, 1, &descriptor_set_, 0,
                           nullptr);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pose_pipeline_.get());
-  vkCmdDispatch(cmd, (character_count_ + CROWD_POSE_GROUP_SIZE - 1) / CROWD_POSE_GROUP_SIZE, 1, 1);
+  vkCmdDispatch(cmd, group_count_, 1, 1);
 
   if (!options_.omit_compute_to_draw_barrier)
     memory_barrier(cmd, {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
@@ -299,34 +314,48 @@ void CrowdRenderer::record(VkCommandBuffer cmd) {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, capsule_pipeline_.get());
   vkCmdBindIndexBuffer(cmd, index_buffer_.get(), 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexedIndirect(cmd, draw_args_buffer_.get(), 0, 1, sizeof(gpu::DrawArgs));
+  if (overlays_) overlays_->draw(cmd, descriptor_set_);
   target_->end_and_copy(cmd);
   timestamps_->write(cmd, kRenderEnd);
 
   const VkBufferCopy args_copy{0, 0, sizeof(gpu::DrawArgs)};
   vkCmdCopyBuffer(cmd, draw_args_buffer_.get(), draw_args_readback_.get(), 1, &args_copy);
+  const VkBufferCopy stats_copy{0, 0, stats_buffer_.size()};
+  vkCmdCopyBuffer(cmd, stats_buffer_.get(), stats_readback_.get(), 1, &stats_copy);
   copies_to_host_barrier(cmd);
 }
 
-std::vector<glm::vec3> CrowdRenderer::read_joint_positions() const {
-  const VkDeviceSize bytes = VkDeviceSize{character_count_} * joint_count_ * sizeof(gpu::vec4);
-  std::vector<glm::vec3> positions;
-  if (bytes == 0) return positions;
-  Buffer readback(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback, "crowd.joints_world.readback");
-  OneTimeCommands commands(context_, "crowd.read_joints");
+template <typename T>
+std::vector<T> CrowdRenderer::read_back(const Buffer& buffer, std::uint64_t count, const char* name) const {
+  std::vector<T> values(count);
+  const VkDeviceSize bytes = count * sizeof(T);
+  if (bytes == 0) return values;
+  Buffer readback(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback, name);
+  OneTimeCommands commands(context_, name);
   memory_barrier(commands.get(), {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
                  {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
   const VkBufferCopy region{0, 0, bytes};
-  vkCmdCopyBuffer(commands.get(), joints_world_buffer_.get(), readback.get(), 1, &region);
+  vkCmdCopyBuffer(commands.get(), buffer.get(), readback.get(), 1, &region);
   copies_to_host_barrier(commands.get());
   commands.submit_and_wait();
-  const auto* data = reinterpret_cast<const gpu::vec4*>(readback.mapped());
-  positions.reserve(std::size_t{character_count_} * joint_count_);
-  for (std::size_t i = 0, n = std::size_t{character_count_} * joint_count_; i < n; ++i) positions.emplace_back(data[i]);
+  std::memcpy(values.data(), readback.mapped(), bytes);
+  return values;
+}
+
+std::vector<glm::vec3> CrowdRenderer::read_joint_positions() const {
+  const auto joints = read_back<gpu::vec4>(joints_world_buffer_, data_.joint_count, "crowd.joints_world.readback");
+  std::vector<glm::vec3> positions;
+  positions.reserve(joints.size());
+  for (const auto& p : joints) positions.emplace_back(p);
   return positions;
 }
 
-FrameResult CrowdRenderer::render_frame(int /*frame_index: the rest pose does not move yet*/) {
-  write_frame_uniforms();
+std::vector<gpu::DriveResultGpu> CrowdRenderer::read_drive_results() const {
+  return read_back<gpu::DriveResultGpu>(drive_result_buffer_, data_.drive_count, "crowd.drive_results.readback");
+}
+
+FrameResult CrowdRenderer::render_frame(int frame_index) {
+  write_frame_uniforms(frame_index);
   record(recorder_->begin());
   recorder_->submit(fence_->get());
   fence_->wait_and_reset();
@@ -338,7 +367,22 @@ FrameResult CrowdRenderer::render_frame(int /*frame_index: the rest pose does no
   result.compute_ms = timestamps_->milliseconds(kFrameBegin, kComputeEnd);
   result.render_ms = timestamps_->milliseconds(kComputeEnd, kRenderEnd);
   result.visible_characters = args.visible_characters;
+  result.coarse_characters = args.coarse_characters;
   result.capsules_drawn = args.capsule_count;
+  // The work groups' partial sums, added in group order: the same numbers every run.
+  const auto* partials = reinterpret_cast<const gpu::StatsPartial*>(stats_readback_.mapped());
+  double error_sum = 0.0, clamped = 0.0, drives = 0.0;
+  for (std::uint32_t g = 0; g < group_count_; ++g) {
+    error_sum += partials[g].values.x;
+    result.max_error = std::max(result.max_error, static_cast<double>(partials[g].values.y));
+    clamped += partials[g].values.z;
+    drives += partials[g].values.w;
+  }
+  result.drives = static_cast<std::uint64_t>(drives);
+  if (drives > 0.0) {
+    result.mean_error = error_sum / drives;
+    result.clamped_fraction = clamped / drives;
+  }
   return result;
 }
 

@@ -1,11 +1,12 @@
-// The crowd frame on the GPU: a compute pass poses every character and writes the capsule
-// instances and indirect draw arguments that the graphics pass then draws, in one command buffer.
+// The crowd frame on the GPU, in one command buffer and one submit:
 //
-//   update args → [transfer→compute] → crowd_pose.comp → [compute→indirect/vertex/copy] →
-//   ground + one indexed indirect draw of every visible capsule → copy colour to host
+//   update args → [transfer→compute] → crowd_pose.comp (retarget, solve, pose, cull, LOD,
+//   capsules, stats) → [compute→indirect/vertex/copy] → ground + one indexed indirect draw of
+//   every visible capsule + overlay lines → copy colour, draw args and stats to the host
 //
-// Bones are ray-cast capsule impostors: 4 vertices (one camera-facing quad) per bone or joint
-// sphere, because lavapipe's vertex stage is single-threaded (LAVAPIPE.md).
+// Bones are ray-cast capsule impostors: 4 vertices (one camera-facing quad) per bone, because
+// lavapipe's vertex stage is single-threaded (LAVAPIPE.md). The per-character arrays live in
+// buffers reached by device address, so the crowd is bounded by memory, not by one binding.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -16,10 +17,12 @@
 
 #include "engine/buffer.h"
 #include "engine/context.h"
+#include "engine/crowd_gpu_data.h"
 #include "engine/render_target.h"
 #include "engine/timestamps.h"
 #include "engine/unique_handle.h"
 #include "retarget/crowd.h"
+#include "retarget/crowd_motion.h"
 #include "retarget/scene.h"
 #include "shaders/shared/gpu_types.h"
 
@@ -32,58 +35,78 @@ struct CrowdRendererOptions {
 };
 
 struct FrameResult {
-  double compute_ms = 0.0;  // GPU time of the pose pass (timestamps)
+  double compute_ms = 0.0;  // GPU time of the compute pass (timestamps)
   double render_ms = 0.0;   // GPU time of the draw pass
   std::uint32_t visible_characters = 0;
+  std::uint32_t coarse_characters = 0;  // of those, drawn at the coarse level of detail
   std::uint32_t capsules_drawn = 0;
+  std::uint64_t drives = 0;             // chains solved this frame
+  double mean_error = 0.0;              // effector to target (m), over every solved chain
+  double max_error = 0.0;
+  double clamped_fraction = 0.0;        // of targets the reach clamp moved
 };
-
-// Sphere around the skeleton's rest pose at scale 1 (xyz centre relative to the root, w radius),
-// including bone and joint radii: what the compute pass culls each character with.
-glm::vec4 rest_bounding_sphere(const retarget::Skeleton& skeleton);
 
 class CrowdRenderer {
  public:
-  // Uploads the skeleton and the characters once. Throws retarget::InputError when the crowd is
-  // too large for this device's memory or buffer limits.
+  // Packs and uploads the crowd once. Throws retarget::InputError when the crowd is too large
+  // for this device's memory or limits, or a kind exceeds the GPU crowd's limits.
   CrowdRenderer(Context& context, const retarget::Scene& scene, std::span<const retarget::Character> characters,
                 VkExtent2D extent, CrowdRendererOptions options = {});
   ~CrowdRenderer();
 
-  // Renders frame `frame_index` into the offscreen target, waits for it and returns its timings.
+  // Renders frame `frame_index` (scene time frame_index / fps) into the offscreen target, waits
+  // for it and returns its timings and statistics.
   FrameResult render_frame(int frame_index);
   const RenderTarget& target() const { return *target_; }
 
-  std::uint32_t capsules_per_character() const { return capsules_per_character_; }
+  const CrowdGpuData& data() const { return data_; }
+  const retarget::CrowdMotion& motion() const { return motion_; }
+  std::uint32_t max_capsules_per_character() const { return max_bones_; }
 
-  // World positions of every character's joints after the last frame (character-major:
-  // character c's joint j at c * joints + j). Copies through a readback buffer and waits.
+  // World positions of every character's joints after the last frame: character c's joints
+  // start at data().characters[c].first_joint. Copies through a readback buffer and waits.
   std::vector<glm::vec3> read_joint_positions() const;
+  // Every drive's target, error and status after the last frame (data().characters[c].first_drive).
+  std::vector<gpu::DriveResultGpu> read_drive_results() const;
 
  private:
-  void create_buffers(std::span<const retarget::Character> characters);
+  void create_buffers();
   void create_pipelines();
   void create_descriptors();
-  void write_frame_uniforms();
+  void write_frame_uniforms(int frame_index);
   void record(VkCommandBuffer cmd);
+  template <typename T>
+  std::vector<T> read_back(const Buffer& buffer, std::uint64_t count, const char* name) const;
 
   Context& context_;
   const retarget::Scene& scene_;
   CrowdRendererOptions options_;
+  retarget::CrowdMotion motion_;
+  CrowdGpuData data_;
   std::uint32_t character_count_ = 0;
-  std::uint32_t joint_count_ = 0;
-  std::uint32_t capsules_per_character_ = 0;
+  std::uint32_t group_count_ = 0;
+  std::uint32_t max_bones_ = 0;
   gpu::FrameUniforms uniforms_{};
 
   std::unique_ptr<RenderTarget> target_;
   Buffer frame_buffer_;
+  Buffer motion_buffer_;
   Buffer skeleton_buffer_;
+  Buffer kind_buffer_;
+  Buffer chain_joint_buffer_;
+  Buffer curve_buffer_;
   Buffer character_buffer_;
+  Buffer bone_scale_buffer_;
+  Buffer drive_buffer_;
   Buffer joints_world_buffer_;
+  Buffer drive_result_buffer_;
   Buffer capsule_buffer_;
   Buffer index_buffer_;
   Buffer draw_args_buffer_;
+  Buffer stats_buffer_;
   Buffer draw_args_readback_;
+  Buffer stats_readback_;
+  std::unique_ptr<class OverlayLines> overlays_;
 
   UniqueHandle<VkDescriptorSetLayout> set_layout_;
   UniqueHandle<VkPipelineLayout> pipeline_layout_;

@@ -58,7 +58,11 @@ UniqueHandle<VkDeviceMemory> allocate_memory(const Context& context, const VkMem
   if (chosen < 0) throw VulkanError("allocate_memory (no suitable memory type)", VK_ERROR_FEATURE_NOT_PRESENT);
   if (chosen_flags) *chosen_flags = types.memoryTypes[chosen].propertyFlags;
 
-  VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  // Every allocation may back a buffer read by device address (the crowd's per-character
+  // arrays); the flag costs nothing for the others.
+  VkMemoryAllocateFlagsInfo flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
+  flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
+  VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, &flags};
   info.allocationSize = requirements.size;
   info.memoryTypeIndex = static_cast<std::uint32_t>(chosen);
   VkDeviceMemory memory = VK_NULL_HANDLE;

@@ -13,6 +13,7 @@
 
 #include "retarget/input_error.h"
 #include "retarget/json_source.h"
+#include "retarget/scene_sections.h"
 #include "retarget/text_file.h"
 #include "scenes/embedded.h"
 
@@ -20,25 +21,12 @@ namespace crowd::retarget {
 namespace {
 
 namespace fs = std::filesystem;
+using scene_detail::number_text;
 
 constexpr float kRadiansPerDegree = std::numbers::pi_v<float> / 180.0f;
 constexpr std::int64_t kMinImageSide = 16;
 constexpr std::int64_t kMaxImageSide = 16384;  // maxImageDimension2D of lavapipe and most desktop GPUs
-constexpr std::string_view kDefaultSkeleton = "humanoid";
 constexpr std::string_view kBuiltinSource = "builtin:";
-
-// A float as people write it: "0.5", "500", not std::to_string's "500.000000".
-std::string number_text(float value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& name : names) out += (out.empty() ? "" : ", ") + name;
-  return out;
-}
 
 // Builtin scenes are the embedded .json files at the top of scenes/, named without ".json".
 std::vector<std::string> builtin_scene_names() {
@@ -47,68 +35,6 @@ std::vector<std::string> builtin_scene_names() {
     if (key.find('/') == std::string_view::npos && key.ends_with(".json"))
       names.emplace_back(key.substr(0, key.size() - std::string_view(".json").size()));
   return names;
-}
-
-// "skeleton": a path ending in .json, relative to the scene's folder, or a builtin name.
-Skeleton resolve_skeleton(const JsonField& field, const fs::path& scene_path) {
-  const std::string reference = field.as_string();
-  if (reference.ends_with(".json")) {
-    const fs::path path = (scene_path.parent_path() / reference).lexically_normal();
-    std::string text;
-    try {
-      text = read_text_file(path, "skeleton file");
-    } catch (const InputError& e) {
-      field.fail(e.what());
-    }
-    return parse_skeleton(text, path.string());
-  }
-  if (auto skeleton = builtin_skeleton(reference)) return *std::move(skeleton);
-  field.fail("unknown builtin skeleton \"" + reference + "\"; builtin skeletons: " +
-             joined(builtin_skeleton_names()) + " (or give a path ending in .json)");
-}
-
-LayoutSpec read_layout(const JsonField& field) {
-  field.expect_object({"kind", "spacing", "columns", "center", "jitter"});
-  LayoutSpec layout;
-  if (const auto kind = field.member("kind"); kind && kind->as_string() != "grid")
-    kind->fail("expected \"grid\" (the only layout so far), got " + kind->shown());
-  if (const auto spacing = field.member("spacing")) layout.spacing = spacing->as_positive_float();
-  if (const auto columns = field.member("columns"))
-    layout.columns = static_cast<int>(columns->as_integer(0, kMaxCharacters, "a non-negative integer"));
-  if (const auto center = field.member("center")) layout.center = center->as_vec3();
-  if (const auto jitter = field.member("jitter")) layout.position_jitter = jitter->as_float_in(0.0f, 1.0f);
-  return layout;
-}
-
-FloatRange read_scale(const JsonField& field) {
-  field.expect_object({"min", "max"});
-  FloatRange scale = CharactersSpec{}.scale;
-  if (const auto min = field.member("min")) scale.min = min->as_positive_float();
-  if (const auto max = field.member("max")) scale.max = max->as_positive_float();
-  if (scale.min > scale.max)
-    field.fail("expected min <= max, got min " + number_text(scale.min) + " and max " +
-               number_text(scale.max));
-  return scale;
-}
-
-CharactersSpec read_characters(const JsonField& field, const fs::path& scene_path) {
-  field.expect_object({"count", "skeleton", "layout", "scale", "facing_deg", "facing_jitter_deg", "palette"});
-  CharactersSpec characters;
-  characters.count =
-      static_cast<int>(field.required("count").as_integer(1, kMaxCharacters, "a positive integer"));
-  if (const auto skeleton = field.member("skeleton"))
-    characters.skeleton = resolve_skeleton(*skeleton, scene_path);
-  else
-    characters.skeleton = builtin_skeleton(kDefaultSkeleton).value();
-  if (const auto layout = field.member("layout")) characters.layout = read_layout(*layout);
-  if (const auto scale = field.member("scale")) characters.scale = read_scale(*scale);
-  if (const auto facing = field.member("facing_deg"))
-    characters.facing = facing->as_float_in(-360.0f, 360.0f) * kRadiansPerDegree;
-  if (const auto jitter = field.member("facing_jitter_deg"))
-    characters.facing_jitter = jitter->as_float_in(0.0f, 180.0f) * kRadiansPerDegree;
-  if (const auto palette = field.member("palette"))
-    for (const JsonField& tint : palette->elements()) characters.palette.push_back(tint.as_color());
-  return characters;
 }
 
 CameraSpec read_camera(const JsonField& field) {
@@ -168,7 +94,7 @@ GroundSpec read_ground(const JsonField& field) {
 }
 
 RenderSpec read_render(const JsonField& field) {
-  field.expect_object({"width", "height", "frames", "fps", "background"});
+  field.expect_object({"width", "height", "frames", "fps", "background", "lod_pixels"});
   RenderSpec render;
   const std::string side =
       "an integer in [" + std::to_string(kMinImageSide) + ", " + std::to_string(kMaxImageSide) + "]";
@@ -187,6 +113,7 @@ RenderSpec read_render(const JsonField& field) {
       frames->fail("expected [first, last] with last >= first, got " + frames->shown());
   }
   if (const auto fps = field.member("fps")) render.fps = fps->as_positive_float();
+  if (const auto lod = field.member("lod_pixels")) render.lod_pixels = lod->as_float_in(0.0f, 10000.0f);
   if (const auto background = field.member("background")) render.background = background->as_color();
   return render;
 }
@@ -196,7 +123,8 @@ RenderSpec read_render(const JsonField& field) {
 Scene parse_scene(std::string_view json_text, const fs::path& source) {
   const JsonSource document(json_text, source.string());
   const JsonField root(document, document.root(), JsonPath());
-  root.expect_object({"version", "name", "seed", "characters", "camera", "light", "ground", "render"});
+  root.expect_object(
+      {"version", "name", "seed", "characters", "motion", "overlays", "camera", "light", "ground", "render"});
 
   if (const auto version = root.member("version")) {
     const auto number = version->as_integer(std::numeric_limits<std::int64_t>::min(),
@@ -207,7 +135,17 @@ Scene parse_scene(std::string_view json_text, const fs::path& source) {
   const auto name = root.member("name");
   scene.name = name ? name->as_string() : source.stem().string();
   if (const auto seed = root.member("seed")) scene.seed = seed->as_unsigned();
-  scene.characters = read_characters(root.required("characters"), source);
+  const JsonField characters = root.required("characters");
+  scene.characters = scene_detail::read_characters(characters, source);
+  if (const auto motion = root.member("motion")) {
+    scene.motion = scene_detail::read_motion(*motion, source);
+    // Every kind needs a chain for the curve to drive.
+    for (std::size_t k = 0; k < scene.characters.kinds.size(); ++k)
+      if (scene.characters.kinds[k].chain.empty())
+        characters.fail("kind \"" + scene.characters.kinds[k].name + "\": its skeleton has no chain for the motion to drive");
+  }
+  if (const auto overlays = root.member("overlays"))
+    scene.overlays = scene_detail::read_overlays(*overlays, scene.characters.count);
   if (const auto camera = root.member("camera")) scene.camera = read_camera(*camera);
   if (const auto light = root.member("light")) scene.light = read_light(*light);
   scene.light.direction = glm::vec3(glm::normalize(glm::dvec3(scene.light.direction)));
@@ -224,7 +162,7 @@ Scene builtin_scene(std::string_view name) {
     if (const auto text = crowd::scenes::embedded::find_text(key))
       return parse_scene(*text, std::string(kBuiltinSource) + key);
   throw InputError("unknown builtin scene \"" + std::string(name) +
-                   "\"; builtin scenes: " + joined(builtin_scene_names()));
+                   "\"; builtin scenes: " + scene_detail::joined(builtin_scene_names()));
 }
 
 }  // namespace crowd::retarget

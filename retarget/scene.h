@@ -3,40 +3,106 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "retarget/character_retarget.h"
+#include "retarget/curve_sampling.h"
+#include "retarget/distribution.h"
 #include "retarget/skeleton.h"
+#include "retarget/vector_curve.h"
 
 namespace crowd::retarget {
 
-struct FloatRange {
-  float min = 1.0f;
-  float max = 1.0f;
-};
-
-enum class LayoutKind { Grid };
+// Where characters stand (crowd.h gives the exact rules).
+enum class LayoutKind { Grid, Ring, Random };
 
 struct LayoutSpec {
   LayoutKind kind = LayoutKind::Grid;
-  float spacing = 1.2f; // distance between neighbouring characters' roots (m)
-  int columns = 0;      // 0: as square as possible
+  float spacing = 1.2f;         // grid: distance between neighbouring roots; ring: arc between
+                                // neighbours when radius is 0 (m)
+  int columns = 0;              // grid: 0 = as square as possible
   glm::vec3 center{0.0f};
-  float position_jitter = 0.0f; // random offset of each root within ±jitter × spacing / 2
+  float position_jitter = 0.0f; // grid and ring: random offset within ±jitter × spacing / 2
+  float radius = 0.0f;          // ring (m); 0: count × spacing / 2π
+  bool face_center = true;      // ring: heading toward the centre, then facing is added
+  float width = 20.0f;          // random: the rectangle's extent along X (m)
+  float depth = 20.0f;          // random: along Z (m)
+  float min_spacing = 1.0f;     // random: no two roots closer than this (m)
+};
+
+// One kind of character in the mix: a skeleton, how often it is drawn, and which chains the
+// motion drives.
+struct KindSpec {
+  std::string name;          // "humanoid", "tentacle-5", ...: in stats and messages
+  Skeleton skeleton;         // resolved: a builtin by name, or a file relative to the scene
+  float weight = 1.0f;       // relative frequency, > 0
+  std::string chain;         // the chain the curve drives
+  std::string mirror_chain;  // optionally, the chain it drives mirrored across the character's
+                             // YZ plane (x → −x): the other arm; empty: none
+};
+
+// A per-limb proportion: every bone of the named chains (not the chain root's own offset) is
+// scaled by one factor drawn per character, on top of the overall scale. Chains a kind lacks
+// are skipped for it.
+struct LimbGroup {
+  std::vector<std::string> chains;
+  Distribution scale;
+};
+
+inline constexpr int kMaxLimbGroups = 4;
+
+// One explicitly placed character (characters.list).
+struct CharacterEntry {
+  int kind = 0;
+  glm::vec3 position{0.0f};
+  float yaw = 0.0f;
+  float scale = 1.0f;
+  std::optional<glm::vec3> tint;
+  float phase = 0.0f;
+  float speed = 1.0f;
+  std::vector<float> limb_scale;  // per LimbGroup (1 where not given)
 };
 
 struct CharactersSpec {
   int count = 0;
-  Skeleton skeleton;          // resolved: a builtin by name, or a file relative to the scene
+  std::vector<KindSpec> kinds;            // at least one
+  std::vector<CharacterEntry> list;       // non-empty: these characters instead of a layout
   LayoutSpec layout;
-  FloatRange scale{0.6f, 1.4f};
+  Distribution scale{0.6f, 1.4f};         // overall size factor of a character's skeleton
+  std::vector<LimbGroup> limbs;           // at most kMaxLimbGroups
   float facing = 0.0f;        // heading of every character about +Y (rad); 0 faces +Z
   float facing_jitter = 0.0f; // ± random heading added per character (rad)
   std::vector<glm::vec3> palette; // linear RGB tints, picked per character at random; empty:
                                   // the default palette (retarget/crowd.h)
+};
+
+// The motion: ONE stored curve driving every character (scenes/README.md, "motion").
+struct MotionSpec {
+  bool enabled = false;           // no "motion" section: everyone stands at rest
+  std::string curve_source;       // where the curve came from, for messages and stats
+  VectorCurve curve;              // loaded, with the scene's surface and grid applied
+  PlaybackMode playback = PlaybackMode::Auto;
+  RatioMethod ratio = RatioMethod::TotalLength;
+  ChainSolver solver = ChainSolver::Auto;
+  int iterations = 64;            // FABRIK / CCD iteration cap
+  float tolerance = 1e-4f;        // m
+  Distribution phase{0.0f, 0.0f}; // s of curve time added per character
+  Distribution speed{1.0f, 1.0f}; // curve seconds per second, per character
+};
+
+// What is drawn over the crowd for some characters: the stored curve (in the first selected
+// character's chain-root frame, unscaled), each selected character's mapped curve and its target
+// surface grid.
+struct OverlaySpec {
+  std::vector<int> characters;
+  bool stored_curve = false;
+  bool mapped_curve = true;
+  bool surface_grid = true;
 };
 
 struct CameraSpec {
@@ -74,6 +140,8 @@ struct RenderSpec {
   int first_frame = 0;
   int last_frame = 0; // inclusive
   float fps = 30.0f;
+  float lod_pixels = 12.0f; // characters whose culling sphere projects to a radius below this
+                            // (pixels) draw the coarse level of detail; 0: always full detail
   glm::vec3 background{0.62f, 0.72f, 0.85f}; // linear RGB
 };
 
@@ -81,6 +149,8 @@ struct Scene {
   std::string name; // for summaries; defaults to the file's stem
   std::uint64_t seed = 1;
   CharactersSpec characters;
+  MotionSpec motion;
+  OverlaySpec overlays;
   CameraSpec camera;
   LightSpec light;
   GroundSpec ground;

@@ -8,7 +8,9 @@ set(CROWD_SHADER_SOURCES
   capsule.frag
   ground.vert
   ground.frag
-  layout_probe.comp)
+  layout_probe.comp
+  overlay_line.vert
+  overlay_line.frag)
 
 set(spv_dir "${CMAKE_CURRENT_BINARY_DIR}/spv")
 set(spv_files "")

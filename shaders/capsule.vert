@@ -11,7 +11,7 @@
 // largest θ (an end) bounds every sphere of the capsule, so the quad is conservative. r is the
 // largest of the capsule and joint-sphere radii.
 #extension GL_GOOGLE_include_directive : require
-#define CROWD_READ_CAPSULES
+#define CROWD_READ_DRAW_ARGS
 #include "include/crowd_bindings.glsl"
 
 layout(location = 0) flat out vec3 out_a;      // view space
@@ -26,7 +26,7 @@ void main() {
     gl_Position = vec4(0.0, 0.0, 2.0, 1.0);  // past the far plane: the whole chunk tail is clipped
     return;
   }
-  CapsuleInstance capsule = capsules[capsule_index];
+  CapsuleInstance capsule = CapsuleArray(frame.addresses[2].zw).capsules[capsule_index];
   vec3 a = (frame.view * vec4(capsule.a, 1.0)).xyz;
   vec3 b = (frame.view * vec4(capsule.b, 1.0)).xyz;
   float r = max(capsule.radius, max(capsule.sphere_a, capsule.sphere_b));

@@ -1,12 +1,30 @@
 #version 460
-// One invocation per character: forward kinematics of the rest pose (scaled, turned, placed),
-// frustum culling, and the capsule instances + indirect draw arguments of visible characters.
+// The crowd frame's compute pass, one invocation per character (paper II.B steps 4–7 and II.B.3
+// on the GPU; the CPU reference is retarget/crowd_motion.h):
+//   1. rest pose of the character's kind with its bone scales (character frame);
+//   2. per driven chain: sample the ONE stored curve at the character's time, map it through
+//      the grid onto the character's motion surface, clamp it to the chain's reach, solve the
+//      chain (two-bone or FABRIK with limits), and record target and error;
+//   3. forward kinematics around the solved chains, to world space;
+//   4. frustum culling, level of detail, capsule instances and indirect draw arguments;
+//   5. the work group's effector-error statistics, reduced in a fixed order.
 #extension GL_GOOGLE_include_directive : require
-#define CROWD_NEED_SKELETON
-#define CROWD_WRITE_CAPSULES
+#define CROWD_NEED_CROWD
+#define CROWD_WRITE_DRAW_ARGS
 #include "include/crowd_bindings.glsl"
+#include "include/ik.glsl"
+#include "include/motion.glsl"
 
 layout(local_size_x = CROWD_POSE_GROUP_SIZE) in;
+
+shared vec4 group_stats[CROWD_POSE_GROUP_SIZE];
+
+vec3 pose_p[CROWD_MAX_JOINTS];   // character frame
+vec4 pose_q[CROWD_MAX_JOINTS];   // global rotations
+uint placed_bits[CROWD_MAX_JOINTS / 32];
+uint turned_bits[CROWD_MAX_JOINTS / 32];
+
+bool test_bit(uint bits[CROWD_MAX_JOINTS / 32], uint j) { return (bits[j >> 5] & (1u << (j & 31u))) != 0u; }
 
 vec3 rotate_y(vec3 v, float c, float s) { return vec3(c * v.x + s * v.z, v.y, -s * v.x + c * v.z); }
 
@@ -19,49 +37,187 @@ bool sphere_visible(vec3 center, float radius) {
 // Joint spheres a shade darker than the bones they join, so joints read without striping a limb.
 vec3 joint_shade(vec3 color) { return color * 0.82; }
 
+Surface source_surface(uint mirrored) {
+  SurfaceGpu g = motion.source[mirrored];
+  Surface s;
+  s.kind = uint(g.origin.w);
+  s.origin = g.origin.xyz;
+  s.center = g.center.xyz;
+  s.radius = g.center.w;
+  s.u = g.u_axis.xyz;
+  s.v = g.v_axis.xyz;
+  return s;
+}
+
+Surface target_surface(DriveGpu drive) {
+  Surface s;
+  s.kind = uint(drive.target.origin.w);
+  s.origin = drive.target.origin.xyz;
+  s.center = drive.target.center.xyz;
+  s.radius = drive.target.center.w;
+  s.u = drive.target.u_axis.xyz;
+  s.v = drive.target.v_axis.xyz;
+  return s;
+}
+
+JointLimitGpu joint_limit(uint joint) {
+  SkeletonJoint j = skeleton[joint];
+  JointLimitGpu limit;
+  limit.kind = j.limit_kind;
+  limit.axis = j.limit_axis;
+  limit.min_angle = j.limit_min;
+  limit.max_angle = j.limit_max;
+  return limit;
+}
+
 void main() {
   uint c = gl_GlobalInvocationID.x;
-  uint character_count = frame.counts.x;
-  if (c >= character_count) return;
-  uint joint_count = frame.counts.y;
-  uint per_character = frame.counts.z;
-  CharacterGpu character = characters[c];
-  float cy = cos(character.yaw);
-  float sy = sin(character.yaw);
-  float s = character.scale;
-  uint base_joint = c * joint_count;
+  bool in_crowd = c < frame.counts.x;
+  vec4 my_stats = vec4(0.0);
 
-  // Parents precede children, so one forward pass places every joint.
-  for (uint j = 0; j < joint_count; ++j) {
-    SkeletonJoint joint = skeleton[j];
-    vec3 local = rotate_y(joint.rest_offset * s, cy, sy);
-    vec3 world = joint.parent < 0 ? character.position + local
-                                  : joints_world[base_joint + uint(joint.parent)].xyz + local;
-    joints_world[base_joint + j] = vec4(world, 1.0);
+  if (in_crowd) {
+    CharacterArray character_array = CharacterArray(frame.addresses[0].xy);
+    FloatArray bone_scales = FloatArray(frame.addresses[0].zw);
+    DriveArray drive_array = DriveArray(frame.addresses[1].xy);
+    Vec4Array joints_world = Vec4Array(frame.addresses[1].zw);
+    DriveResultArray drive_results = DriveResultArray(frame.addresses[2].xy);
+    CapsuleArray capsule_array = CapsuleArray(frame.addresses[2].zw);
+
+    CharacterGpu character = character_array.characters[c];
+    KindGpu kind = kinds[character.kind];
+    uint first = kind.joints.x;
+    uint joint_count = kind.joints.y;
+
+    // 1. Rest pose, identity rotations.
+    for (uint j = 0u; j < CROWD_MAX_JOINTS / 32; ++j) {
+      placed_bits[j] = 0u;
+      turned_bits[j] = 0u;
+    }
+    for (uint j = 0u; j < joint_count; ++j) {
+      SkeletonJoint joint = skeleton[first + j];
+      vec3 offset = joint.rest_offset * bone_scales.values[character.first_joint + j];
+      pose_p[j] = joint.parent < 0 ? offset : pose_p[uint(joint.parent)] + offset;
+      pose_q[j] = kQuatIdentity;
+    }
+
+    // 2. The driven chains.
+    float seconds = frame.time.x;
+    for (uint d = 0u; d < kind.joints.z && frame.counts.y != 0u; ++d) {
+      uint chain_first = d == 0u ? kind.chains.x : kind.chains.z;
+      chain_bones = d == 0u ? kind.chains.y : kind.chains.w;
+      uint solver = d == 0u ? kind.drive_info.x : kind.drive_info.y;
+      uint mirrored = d == 0u ? kind.drive_info.z : kind.drive_info.w;
+      DriveGpu drive = drive_array.drives[character.first_drive + d];
+
+      chain_has_limits = false;
+      for (uint i = 0u; i <= chain_bones; ++i) {
+        uint j = chain_joints[chain_first + i];
+        chain_p[i] = pose_p[j];
+        if (i == chain_bones) break;
+        uint next = chain_joints[chain_first + i + 1u];
+        SkeletonJoint child = skeleton[first + next];
+        chain_length[i] = length(child.rest_offset * bone_scales.values[character.first_joint + next]);
+        chain_rest[i] = safe_normalize(child.rest_offset, vec3(0.0, 1.0, 0.0));
+        chain_limit[i] = joint_limit(first + j);
+        chain_has_limits = chain_has_limits || chain_limit[i].kind != CROWD_LIMIT_NONE;
+      }
+
+      vec3 sample_point = sample_curve(seconds * character.speed + character.phase);
+      if (mirrored != 0u) sample_point.x = -sample_point.x;
+      vec3 local_target = map_point(source_surface(mirrored), motion.source_grid[mirrored], target_surface(drive),
+                                    drive.target_grid, drive.height_scale, sample_point);
+      bool clamped = clamp_to_reach(local_target, drive.reach.x, drive.reach.y);
+      vec3 target = drive.chain_root + local_target;
+
+      IkResultGpu ik = solver == 0u ? solve_two_bone(target, kind.pole[d].xyz)
+                                    : solve_fabrik(target, motion.ik.x, uint(motion.ik.y));
+      chain_rotations();
+      for (uint i = 0u; i <= chain_bones; ++i) {
+        uint j = chain_joints[chain_first + i];
+        pose_q[j] = chain_global[i];
+        turned_bits[j >> 5] |= 1u << (j & 31u);
+        if (i == 0u) continue;
+        pose_p[j] = chain_p[i];
+        placed_bits[j >> 5] |= 1u << (j & 31u);
+      }
+
+      float cy = cos(character.yaw), sy = sin(character.yaw);
+      DriveResultGpu result;
+      result.target_world = character.position + rotate_y(target, cy, sy);
+      result.error = ik.error;
+      result.clamped = clamped ? 1u : 0u;
+      result.status = ik.status;
+      result.iterations = ik.iterations;
+      result.pad0 = 0u;
+      drive_results.results[character.first_drive + d] = result;
+      my_stats += vec4(ik.error, 0.0, clamped ? 1.0 : 0.0, 1.0);
+      my_stats.y = max(my_stats.y, ik.error);
+    }
+
+    // 3. Forward kinematics around the solved chains, then to world space.
+    float cy = cos(character.yaw);
+    float sy = sin(character.yaw);
+    for (uint j = 0u; j < joint_count; ++j) {
+      SkeletonJoint joint = skeleton[first + j];
+      if (joint.parent < 0) continue;
+      uint p = uint(joint.parent);
+      if (!test_bit(placed_bits, j))
+        pose_p[j] = pose_p[p] + quat_rotate(pose_q[p], joint.rest_offset * bone_scales.values[character.first_joint + j]);
+      if (!test_bit(turned_bits, j)) pose_q[j] = pose_q[p];
+    }
+    for (uint j = 0u; j < joint_count; ++j) {
+      pose_p[j] = character.position + rotate_y(pose_p[j], cy, sy);
+      joints_world.values[character.first_joint + j] = vec4(pose_p[j], 1.0);
+    }
+
+    // 4. Culling, level of detail, capsules.
+    vec3 center = character.position + rotate_y(character.bounds_center, cy, sy);
+    float radius = character.bounds_radius;
+    if (sphere_visible(center, radius)) {
+      float distance = max(length(center - frame.camera_position.xyz), 1e-3);
+      bool coarse = radius / distance * frame.camera_position.w < frame.time.y;
+      uint bones = coarse ? kind.joints.w : joint_count - 1u;
+      uint base = atomicAdd(draw_args.capsule_count, bones);
+      atomicAdd(draw_args.visible_characters, 1u);
+      if (coarse) atomicAdd(draw_args.coarse_characters, 1u);
+      atomicMax(draw_args.instance_count, (base + bones + frame.counts.w - 1u) / frame.counts.w);
+
+      uint tint = packUnorm4x8(vec4(character.tint, 1.0));
+      uint joint_tint = packUnorm4x8(vec4(joint_shade(character.tint), 1.0));
+      uint written = 0u;
+      for (uint j = 1u; j < joint_count; ++j) {
+        SkeletonJoint joint = skeleton[first + j];
+        if (coarse && joint.lod_bone == 0u) continue;
+        uint parent = uint(coarse ? joint.coarse_parent : joint.parent);
+        float bone_scale = bone_scales.values[character.first_joint + j];
+        CapsuleInstance bone;
+        bone.a = pose_p[parent];
+        bone.b = pose_p[j];
+        bone.radius = joint.radius * bone_scale;
+        bone.color_rgba8 = joint.color_rgba8 != 0u ? joint.color_rgba8 : tint;
+        bone.sphere_a = joint.draws_parent_sphere != 0u
+                            ? skeleton[first + parent].sphere_radius * bone_scales.values[character.first_joint + parent]
+                            : 0.0;
+        bone.sphere_b = joint.sphere_radius * bone_scale;
+        bone.joint_color_rgba8 = joint.color_rgba8 != 0u ? joint.color_rgba8 : joint_tint;
+        bone.pad0 = 0u;
+        capsule_array.capsules[base + written] = bone;
+        ++written;
+      }
+    }
   }
 
-  vec4 bounds = frame.skeleton_bounds;
-  vec3 center = character.position + rotate_y(bounds.xyz * s, cy, sy);
-  if (!sphere_visible(center, bounds.w * s)) return;
-
-  uint base = atomicAdd(draw_args.capsule_count, per_character);
-  atomicAdd(draw_args.visible_characters, 1u);
-  atomicMax(draw_args.instance_count, (base + per_character + frame.counts.w - 1u) / frame.counts.w);
-
-  uint tint = packUnorm4x8(vec4(character.tint, 1.0));
-  uint joint_tint = packUnorm4x8(vec4(joint_shade(character.tint), 1.0));
-  for (uint j = 1; j < joint_count; ++j) {
-    SkeletonJoint joint = skeleton[j];
-    uint parent = uint(joint.parent);
-    CapsuleInstance bone;
-    bone.a = joints_world[base_joint + parent].xyz;
-    bone.b = joints_world[base_joint + j].xyz;
-    bone.radius = joint.radius * s;
-    bone.color_rgba8 = joint.color_rgba8 != 0u ? joint.color_rgba8 : tint;
-    bone.sphere_a = joint.draws_parent_sphere != 0u ? skeleton[parent].sphere_radius * s : 0.0;
-    bone.sphere_b = joint.sphere_radius * s;
-    bone.joint_color_rgba8 = joint.color_rgba8 != 0u ? joint.color_rgba8 : joint_tint;
-    bone.pad0 = 0u;
-    capsules[base + j - 1u] = bone;
+  // 5. Statistics: a fixed reduction tree, so the sums do not depend on scheduling.
+  uint lane = gl_LocalInvocationID.x;
+  group_stats[lane] = my_stats;
+  barrier();
+  for (uint stride = CROWD_POSE_GROUP_SIZE / 2; stride > 0u; stride >>= 1) {
+    if (lane < stride) {
+      vec4 other = group_stats[lane + stride];
+      vec4 mine = group_stats[lane];
+      group_stats[lane] = vec4(mine.x + other.x, max(mine.y, other.y), mine.z + other.z, mine.w + other.w);
+    }
+    barrier();
   }
+  if (lane == 0u) stats[gl_WorkGroupID.x].values = group_stats[0];
 }

@@ -10,7 +10,9 @@ add_library(crowd_cli STATIC
   render_command.cpp
   frame_range.cpp
   output_folder.cpp
-  progress.cpp)
+  pose_dump.cpp
+  progress.cpp
+  video_encoder.cpp)
 target_include_directories(crowd_cli PUBLIC "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(crowd_cli
   PUBLIC crowd_engine crowd_retarget CLI11::CLI11

@@ -1,5 +1,7 @@
-// `crowd render [SCENE] [-o DIR] [--frames A-B] [--size WxH]`: renders a scene offscreen into
-// numbered PNG frames plus stats.json, and prints a one-paragraph summary.
+// `crowd render [SCENE] [-o DIR] [--frames A-B] [--size WxH] [--dump-poses FILE] [--video FILE]`:
+// renders a scene offscreen into numbered PNG frames plus stats.json (per frame: GPU compute and
+// render time, characters drawn, effector errors, clamped targets), optionally a pose dump and a
+// video, and prints a one-paragraph summary.
 //
 // Order of work, so that bad input costs nothing and leaves nothing behind: parse and validate
 // the scene and every option, open Vulkan, prepare the output folder, then render. Every file
@@ -26,7 +28,9 @@
 #include "tools/frame_range.h"
 #include "tools/gpu_session.h"
 #include "tools/output_folder.h"
+#include "tools/pose_dump.h"
 #include "tools/progress.h"
+#include "tools/video_encoder.h"
 
 namespace crowd::tools {
 
@@ -38,6 +42,8 @@ struct RenderOptions {
   std::string frames;
   std::string size;
   std::optional<int> characters;
+  std::string dump_poses;
+  std::string video;
   GpuOptions gpu;
 };
 
@@ -99,6 +105,9 @@ struct Summary {
   double median_compute_ms = 0.0;
   double median_render_ms = 0.0;
   double first_wall_ms = 0.0;
+  double mean_error = 0.0;        // over every solved chain of every frame (m)
+  double max_error = 0.0;
+  double clamped_fraction = 0.0;
   std::size_t frames_measured = 0;
 };
 
@@ -118,6 +127,17 @@ Summary summarize(const std::vector<FrameRecord>& records) {
   summary.median_compute_ms = median(compute);
   summary.median_render_ms = median(render);
   summary.frames_measured = wall.size();
+  double error_sum = 0.0, clamped = 0.0, drives = 0.0;
+  for (const auto& r : records) {
+    error_sum += r.gpu.mean_error * static_cast<double>(r.gpu.drives);
+    clamped += r.gpu.clamped_fraction * static_cast<double>(r.gpu.drives);
+    drives += static_cast<double>(r.gpu.drives);
+    summary.max_error = std::max(summary.max_error, r.gpu.max_error);
+  }
+  if (drives > 0.0) {
+    summary.mean_error = error_sum / drives;
+    summary.clamped_fraction = clamped / drives;
+  }
   return summary;
 }
 
@@ -130,8 +150,17 @@ nlohmann::json stats_json(const retarget::Scene& scene, const engine::Context& c
                       {"wall_ms", r.wall_ms},
                       {"gpu_compute_ms", r.gpu.compute_ms},
                       {"gpu_render_ms", r.gpu.render_ms},
-                      {"visible_characters", r.gpu.visible_characters},
-                      {"capsules_drawn", r.gpu.capsules_drawn}});
+                      {"characters_drawn", r.gpu.visible_characters},
+                      {"characters_coarse", r.gpu.coarse_characters},
+                      {"capsules_drawn", r.gpu.capsules_drawn},
+                      {"chains_solved", r.gpu.drives},
+                      {"mean_effector_error_m", r.gpu.mean_error},
+                      {"max_effector_error_m", r.gpu.max_error},
+                      {"clamped_fraction", r.gpu.clamped_fraction}});
+  nlohmann::json kinds = nlohmann::json::array();
+  for (const auto& kind : scene.characters.kinds)
+    kinds.push_back({{"name", kind.name}, {"joints", kind.skeleton.joints.size()}, {"chain", kind.chain},
+                     {"mirror_chain", kind.mirror_chain}});
   const auto& facts = context.facts();
   return {{"scene", scene.name},
           {"seed", scene.seed},
@@ -140,8 +169,9 @@ nlohmann::json stats_json(const retarget::Scene& scene, const engine::Context& c
           {"width", scene.render.width},
           {"height", scene.render.height},
           {"characters", scene.characters.count},
-          {"joints_per_character", scene.characters.skeleton.joints.size()},
-          {"capsules_per_character", renderer.capsules_per_character()},
+          {"kinds", kinds},
+          {"curve", scene.motion.enabled ? nlohmann::json(scene.motion.curve_source) : nlohmann::json(nullptr)},
+          {"capsules_max", renderer.data().bone_count},
           {"validation", context.validation_enabled()},
           {"summary",
            {{"frames", records.size()},
@@ -152,19 +182,32 @@ nlohmann::json stats_json(const retarget::Scene& scene, const engine::Context& c
             {"p95_wall_ms", summary.p95_wall_ms},
             {"median_gpu_compute_ms", summary.median_compute_ms},
             {"median_gpu_render_ms", summary.median_render_ms},
+            {"mean_effector_error_m", summary.mean_error},
+            {"max_effector_error_m", summary.max_error},
+            {"clamped_fraction", summary.clamped_fraction},
             {"total_seconds", total_seconds}}},
           {"frames", frames}};
 }
 
 void render_scene(const retarget::Scene& scene, const RenderOptions& options,
                   std::shared_ptr<engine::ValidationLog> log, std::chrono::steady_clock::time_point started) {
+  // Everything that can be refused is refused before any work: a missing ffmpeg, no device, a
+  // crowd too large for it, an output folder that cannot be written.
+  std::optional<std::filesystem::path> ffmpeg;
+  if (!options.video.empty()) {
+    ffmpeg = find_ffmpeg();
+    if (!ffmpeg)
+      throw retarget::InputError("--video " + options.video +
+                                 ": ffmpeg is not installed (Debian: sudo apt-get install ffmpeg); without "
+                                 "--video the PNG frames are written as usual");
+  }
   auto context = open_context(options.gpu, std::move(log));
-  const auto characters = retarget::generate_crowd(scene.characters, scene.seed);
+  const auto characters = retarget::generate_crowd(scene.characters, scene.seed, scene.motion);
   const VkExtent2D extent{static_cast<std::uint32_t>(scene.render.width), static_cast<std::uint32_t>(scene.render.height)};
-  // Built before the output folder: a crowd too large for the device is bad input, and bad input
-  // leaves nothing behind.
   engine::CrowdRenderer renderer(*context, scene, characters, extent);
   OutputFolder output(options.output);
+  std::unique_ptr<PoseDump> dump;
+  if (!options.dump_poses.empty()) dump = std::make_unique<PoseDump>(options.dump_poses, scene);
 
   const int frame_count = scene.render.last_frame - scene.render.first_frame + 1;
   Progress progress("rendering", frame_count);
@@ -176,19 +219,29 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
     record.gpu = renderer.render_frame(frame);
     record.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
     engine::write_png(output.staged(frame_file_name(frame)), extent.width, extent.height, renderer.target().pixels());
+    if (dump)
+      dump->write_frame(frame, characters, renderer.data().characters, renderer.read_joint_positions(),
+                        renderer.read_drive_results());
     records.push_back(record);
     progress.advance(static_cast<int>(records.size()));
   }
   progress.finish();
+  if (ffmpeg) {
+    const std::filesystem::path video = options.video;
+    std::fprintf(stderr, "encoding %s with ffmpeg\n", video.string().c_str());
+    encode_video(*ffmpeg, output.staged(""), scene.render.first_frame, scene.render.fps,
+                 video.is_relative() && !video.has_parent_path() ? output.staged(video.string()) : video);
+  }
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const Summary summary = summarize(records);
   engine::write_file_atomically(output.staged("stats.json"),
                                 stats_json(scene, *context, renderer, records, summary, seconds).dump(2) + "\n");
   output.commit();
+  if (dump) dump->commit();
 
-  std::printf("scene:      %s (%d characters, %u bones each)\n", scene.name.c_str(), scene.characters.count,
-              renderer.capsules_per_character());
+  std::printf("scene:      %s (%d characters, %zu kinds)\n", scene.name.c_str(), scene.characters.count,
+              scene.characters.kinds.size());
   std::printf("device:     %s\n", context->facts().name.c_str());
   std::printf("frames:     %d at %dx%d -> %s/\n", frame_count, scene.render.width, scene.render.height,
               output.path().string().c_str());
@@ -200,6 +253,11 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
                 "driver's shader compilation\n",
                 summary.median_wall_ms, summary.median_compute_ms, summary.median_render_ms);
   }
+  if (scene.motion.enabled)
+    std::printf("effectors:  mean error %.3g m, max %.3g m, %.1f%% of targets clamped to reach\n", summary.mean_error,
+                summary.max_error, 100.0 * summary.clamped_fraction);
+  if (dump) std::printf("poses:      %s\n", dump->path().string().c_str());
+  if (ffmpeg) std::printf("video:      %s\n", options.video.c_str());
   std::printf("total:      %.2f s including start-up and PNG encoding\n", seconds);
 }
 
@@ -221,6 +279,12 @@ Command add_render_command(CLI::App& app) {
   command->add_option("--frames", options->frames, "Frames to render: FRAME or FIRST-LAST (default: the scene's)");
   command->add_option("--size", options->size, "Image size WIDTHxHEIGHT (default: the scene's)");
   command->add_option("--characters", options->characters, "Override the scene's character count");
+  command->add_option("--dump-poses", options->dump_poses,
+                      "Write every character's joint positions and targets per frame (FILE.csv: CSV, else JSON lines; "
+                      "docs/pose_dump.md)");
+  command->add_option("--video", options->video,
+                      "Also encode the frames into a video with ffmpeg (e.g. crowd.mp4; a bare name goes into the "
+                      "output folder)");
   add_gpu_options(*command, options->gpu);
   return {command, [options] { return run_render(*options); }};
 }

@@ -25,14 +25,23 @@ using uint = std::uint32_t;
 
 // Work-group width of crowd_pose.comp (one invocation per character).
 #define CROWD_POSE_GROUP_SIZE 64
+// Per-skeleton limits of the GPU crowd (private arrays of crowd_pose.comp).
+#define CROWD_MAX_JOINTS 64
+#define CROWD_MAX_CHAIN_BONES 16
+#define CROWD_MAX_DRIVES 2
 
-// Descriptor bindings of the crowd frame (set 0); shared by compute and graphics pipelines.
+// Descriptor bindings of the crowd frame (set 0); shared by compute and graphics pipelines. The
+// per-character arrays, which grow with the crowd, are reached through buffer device addresses
+// instead (FrameUniforms::addresses), so no single binding's range (128 MiB on lavapipe) caps
+// the crowd: only memory does.
 #define CROWD_BINDING_FRAME 0
-#define CROWD_BINDING_SKELETON 1
-#define CROWD_BINDING_CHARACTERS 2
-#define CROWD_BINDING_JOINTS_WORLD 3
-#define CROWD_BINDING_CAPSULES 4
-#define CROWD_BINDING_DRAW_ARGS 5
+#define CROWD_BINDING_MOTION 1
+#define CROWD_BINDING_SKELETON 2
+#define CROWD_BINDING_KINDS 3
+#define CROWD_BINDING_CHAIN_JOINTS 4
+#define CROWD_BINDING_CURVE 5
+#define CROWD_BINDING_DRAW_ARGS 6
+#define CROWD_BINDING_STATS 7
 
 // Per-frame constants (uniform buffer). Only vec4/mat4/uvec4 members: std140 == std430 here.
 struct FrameUniforms {
@@ -40,34 +49,105 @@ struct FrameUniforms {
   CROWD_ALIGN16 mat4 projection;      // view -> clip (Vulkan: y down, depth 0..1)
   CROWD_ALIGN16 mat4 view_projection; // world -> clip
   CROWD_ALIGN16 vec4 frustum[6];      // world-space planes (xyz normal pointing inside, w offset)
-  CROWD_ALIGN16 vec4 camera_position; // world, w unused
+  CROWD_ALIGN16 vec4 camera_position; // world, w: pixels per unit of tan(angle) (LOD: projected size)
   CROWD_ALIGN16 vec4 light_direction; // world, unit, pointing from the light; w = ambient strength
   CROWD_ALIGN16 vec4 light_color;     // linear RGB, w = intensity
   CROWD_ALIGN16 vec4 sky_color;       // linear RGB of the hemisphere light from above, w unused
   CROWD_ALIGN16 vec4 ground_color;    // linear RGB of the ground plane, w = ground half-size (m)
   CROWD_ALIGN16 vec4 grid_color;      // linear RGB of the grid lines, w = grid spacing (m)
   CROWD_ALIGN16 vec4 background;      // linear RGB the ground fades into at its edge, w unused
-  CROWD_ALIGN16 vec4 skeleton_bounds; // rest-pose bounding sphere at scale 1: xyz centre, w radius
-  CROWD_ALIGN16 uvec4 counts;         // x characters, y joints per character, z bones per character, w bones per draw instance
+  CROWD_ALIGN16 vec4 time;            // x: scene time (s); y: LOD threshold (pixels of bounding
+                                      // radius below which a character draws its LOD bones only)
+  CROWD_ALIGN16 uvec4 counts;         // x characters, y motion on (0/1), z unused, w bones per draw instance
+  // 64-bit device addresses as (low, high) pairs: [0] characters, bone scales; [1] drives,
+  // world joints; [2] drive results, capsules.
+  CROWD_ALIGN16 uvec4 addresses[3];
 };
 
-// One joint of the skeleton, shared by every character (rest pose, scale 1).
-// Joints are ordered so that a parent always precedes its children.
+// A motion surface (retarget/motion_surface.h) as the GPU reads it.
+struct SurfaceGpu {
+  CROWD_ALIGN16 vec4 origin;  // plane: p(0,0); w: kind (0 plane, 1 sphere)
+  CROWD_ALIGN16 vec4 center;  // sphere: xyz centre, w radius (m)
+  CROWD_ALIGN16 vec4 u_axis;  // w unused
+  CROWD_ALIGN16 vec4 v_axis;  // w unused
+};
+
+// What every character shares about the ONE stored curve (uniform buffer).
+struct MotionUniforms {
+  CROWD_ALIGN16 SurfaceGpu source[2];  // the curve's surface: [0] as stored, [1] mirrored
+  CROWD_ALIGN16 vec4 source_grid[2];   // xy (u0, v0), zw cell size (Δu, Δv), likewise
+  CROWD_ALIGN16 uvec4 grid_cells;      // x columns, y rows, z vertex count, w playback mode
+                                       // (1 loop, 2 ping-pong, 3 clamp; auto is resolved)
+  CROWD_ALIGN16 vec4 timing;           // x first vertex time, y playback length (s), z closed
+                                       // (0/1), w period (s)
+  CROWD_ALIGN16 vec4 ik;               // x FABRIK tolerance (m), y iteration cap, zw unused
+};
+
+// One joint of one kind's skeleton (rest pose, scale 1). Joints of a kind are ordered so that a
+// parent always precedes its children; parent indices count from the kind's first joint.
 struct SkeletonJoint {
   CROWD_ALIGN16 vec3 rest_offset; // from the parent joint, in the parent's frame (m)
   float radius;                   // radius of the bone from the parent to this joint (m)
-  int parent;                     // index of the parent joint, -1 for the root
+  int parent;                     // index of the parent joint within the kind, -1 for the root
   uint color_rgba8;               // 0: the character's tint; else this bone's own colour (linear RGBA8)
   float sphere_radius;            // radius of the sphere drawn at this joint (m); 0: none
   uint draws_parent_sphere;       // 1: this bone also draws its parent's sphere (the root's first bone)
+  CROWD_ALIGN16 vec3 limit_axis;  // the joint's limit (retarget/joint_limits.h), parent frame
+  uint limit_kind;                // 0 none, 1 hinge, 2 cone
+  float limit_min;                // rad (hinge)
+  float limit_max;                // rad (hinge max; cone half-angle)
+  uint lod_bone;                  // 1: the bone ending here is drawn at the coarse level of detail
+  int coarse_parent;              // the coarse bone runs from this joint (the nearest ancestor the
+                                  // coarse level keeps) to this one
 };
 
-// One character: where it stands and how it looks.
+// One kind of character: where its joints and chains are.
+struct KindGpu {
+  CROWD_ALIGN16 uvec4 joints;     // x first joint in the skeleton table, y joint count, z drive
+                                  // count, w bones drawn at the coarse level of detail
+  CROWD_ALIGN16 uvec4 chains;     // per drive: x, z first entry in the chain-joint table; y, w bones
+  CROWD_ALIGN16 uvec4 drive_info; // x, y solver per drive (0 two-bone, 1 FABRIK); z, w mirrored (0/1)
+  CROWD_ALIGN16 vec4 pole[2];     // per drive: the chain's pole (character frame), w unused
+};
+
+// One character: where it stands, how it looks, where its data lives.
 struct CharacterGpu {
-  CROWD_ALIGN16 vec3 position; // root on the ground (world, m)
-  float yaw;                   // heading about +Y (rad)
-  CROWD_ALIGN16 vec3 tint;     // linear RGB
-  float scale;                 // uniform scale of the skeleton
+  CROWD_ALIGN16 vec3 position;      // root on the ground (world, m)
+  float yaw;                        // heading about +Y (rad)
+  CROWD_ALIGN16 vec3 tint;          // linear RGB
+  float phase;                      // s of curve time added
+  CROWD_ALIGN16 vec3 bounds_center; // culling sphere around every pose the character can take:
+  float bounds_radius;              // character frame (m)
+  uint kind;
+  uint first_joint;                 // into the bone-scale and world-joint arrays
+  uint first_drive;                 // into the drive and drive-result arrays
+  float speed;                      // curve seconds per second
+};
+
+// One driven chain of one character, everything make_character_retarget fixed once
+// (retarget/character_retarget.h), in the character's chain-root frame.
+struct DriveGpu {
+  CROWD_ALIGN16 vec3 chain_root;   // character frame (m)
+  float height_scale;              // the bone-length ratio
+  CROWD_ALIGN16 SurfaceGpu target; // the character's motion surface
+  CROWD_ALIGN16 vec4 target_grid;  // xy (u0, v0), zw cell size
+  CROWD_ALIGN16 vec4 reach;        // x min, y max reach (m), zw unused
+};
+
+// What the compute pass reports per drive: for stats, dumps and the parity tests.
+struct DriveResultGpu {
+  CROWD_ALIGN16 vec3 target_world; // after the reach clamp (m)
+  float error;                     // effector to target (m)
+  uint clamped;                    // 1: the reach clamp moved the target
+  uint status;                     // IkStatus (0 reached, 1 out of reach, 2 limited, 3 cap)
+  uint iterations;
+  uint pad0;
+};
+
+// Per work group of crowd_pose.comp, reduced in a fixed order: x Σ effector error (m), y max
+// error, z clamped drives, w drives.
+struct StatsPartial {
+  CROWD_ALIGN16 vec4 values;
 };
 
 // A bone to draw: the capsule a-b (the segment swept by a sphere of `radius`), plus the joint
@@ -93,7 +173,7 @@ struct DrawArgs {
   uint first_instance;
   uint visible_characters; // characters that passed the frustum test
   uint capsule_count;      // bones written this frame
-  uint pad0;
+  uint coarse_characters;  // visible characters drawn at the coarse level of detail
 };
 
 #ifdef __cplusplus

@@ -1,5 +1,6 @@
-// The crowd frame's numbers, held to the CPU: joint positions from the compute pass equal the
-// rest pose placed, turned and scaled on the CPU; culling counts what the camera sees.
+// The crowd frame's numbers, held to the CPU: with the motion off, joint positions from the
+// compute pass equal the rest pose placed, turned and scaled by the CPU reference; culling counts
+// what the camera sees. (With the motion on: crowd_parity_test.cpp.)
 #include <cmath>
 #include <memory>
 
@@ -8,6 +9,7 @@
 #include "engine/camera.h"
 #include "engine/crowd_renderer.h"
 #include "retarget/crowd.h"
+#include "retarget/crowd_motion.h"
 #include "retarget/input_error.h"
 #include "tests/engine/gpu_test_support.h"
 
@@ -30,11 +32,12 @@ TEST_P(CrowdRendererUpload, JointPositionsMatchCpuForwardKinematics) {
     auto context = crowd::test::validated_context(log, /*force_staging=*/GetParam());
     auto scene = crowd::test::default_scene_with(100);
     scene.characters.facing_jitter = 3.0f;  // exercise arbitrary headings
+    scene.motion.enabled = false;
     const auto characters = crowd::retarget::generate_crowd(scene.characters, scene.seed);
     crowd::engine::CrowdRenderer renderer(*context, scene, characters, {64, 64});
     renderer.render_frame(0);
     const auto gpu = renderer.read_joint_positions();
-    const auto rest = scene.characters.skeleton.rest_positions();
+    const auto rest = scene.characters.kinds.at(0).skeleton.rest_positions();
     ASSERT_EQ(gpu.size(), characters.size() * rest.size());
     for (std::size_t c = 0; c < characters.size(); ++c) {
       const Character& ch = characters[c];
@@ -57,7 +60,7 @@ TEST(CrowdRenderer, CullingCountsOnlyCharactersInView) {
     auto context = crowd::test::validated_context(log);
     auto scene = crowd::test::default_scene_with(200);
     const auto characters = crowd::retarget::generate_crowd(scene.characters, scene.seed);
-    const glm::vec4 bounds = crowd::engine::rest_bounding_sphere(scene.characters.skeleton);
+    const crowd::retarget::CrowdMotion motion(scene);
     // The whole crowd, then a narrow view of part of it: the GPU count equals the CPU frustum test.
     for (const float fov : {scene.camera.fov_y, 0.12f}) {
       scene.camera.fov_y = fov;
@@ -65,17 +68,23 @@ TEST(CrowdRenderer, CullingCountsOnlyCharactersInView) {
       const auto frame = renderer.render_frame(0);
       const auto camera = crowd::engine::camera_matrices(scene.camera, 128.0f / 72.0f);
       std::uint32_t expected = 0;
-      for (const Character& ch : characters)
-        if (crowd::engine::sphere_in_frustum(camera.frustum,
-                                             ch.position + rotate_y(glm::vec3(bounds) * ch.scale, ch.yaw),
-                                             bounds.w * ch.scale))
+      std::uint32_t bones = 0;
+      for (const Character& ch : characters) {
+        const glm::vec4 bounds = crowd::engine::character_bounds(scene, motion, ch);
+        if (crowd::engine::sphere_in_frustum(camera.frustum, ch.position + rotate_y(glm::vec3(bounds), ch.yaw),
+                                             bounds.w))
           ++expected;
+      }
+      (void)bones;
       EXPECT_GT(expected, 0u);
       if (fov < 0.2f) {
         EXPECT_LT(expected, characters.size()) << "the narrow view should cull some characters";
       }
       EXPECT_EQ(frame.visible_characters, expected);
-      EXPECT_EQ(frame.capsules_drawn, frame.visible_characters * renderer.capsules_per_character());
+      const std::uint32_t full = frame.visible_characters - frame.coarse_characters;
+      const std::uint32_t coarse_bones = renderer.data().kinds[0].joints.w;
+      EXPECT_EQ(frame.capsules_drawn,
+                full * renderer.max_capsules_per_character() + frame.coarse_characters * coarse_bones);
     }
     scene.camera.target = scene.camera.position + glm::vec3(0.0f, 10.0f, 0.01f);  // looking at the sky
     crowd::engine::CrowdRenderer renderer(*context, scene, characters, {128, 72});

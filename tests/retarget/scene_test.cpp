@@ -69,7 +69,7 @@ TEST(BuiltinScene, DefaultHasThreeHundredHumanoids) {
   EXPECT_EQ(scene.name, "default");
   EXPECT_EQ(scene.seed, 7u);
   EXPECT_EQ(scene.characters.count, 300);
-  EXPECT_EQ(scene.characters.skeleton.name, "humanoid");
+  EXPECT_EQ(scene.characters.kinds.at(0).skeleton.name, "humanoid");
   EXPECT_EQ(scene.characters.layout.columns, 17);
   EXPECT_FLOAT_EQ(scene.characters.scale.min, 0.55f);
   EXPECT_FLOAT_EQ(scene.characters.scale.max, 1.45f);
@@ -89,7 +89,7 @@ TEST(BuiltinScene, DefaultCameraFramesTheWholeCrowdAndPeopleReadAsPeople) {
   const glm::mat4 view_projection =
       glm::perspective(camera.fov_y, aspect, camera.near_plane, camera.far_plane) *
       glm::lookAt(camera.position, camera.target, glm::vec3(0, 1, 0));
-  const Skeleton& skeleton = scene.characters.skeleton;
+  const Skeleton& skeleton = scene.characters.kinds.at(0).skeleton;
   const auto rest = skeleton.rest_positions();
   float lowest_pixel_height = 1e9f;
   for (const Character& c : generate_crowd(scene.characters, scene.seed)) {
@@ -131,7 +131,7 @@ TEST(ParseScene, MinimalSceneGetsEveryDefault) {
   EXPECT_EQ(scene.name, "crowd_a");
   EXPECT_EQ(scene.seed, defaults.seed);
   EXPECT_EQ(scene.characters.count, 5);
-  EXPECT_EQ(scene.characters.skeleton.name, "humanoid");
+  EXPECT_EQ(scene.characters.kinds.at(0).skeleton.name, "humanoid");
   EXPECT_EQ(scene.characters.layout.kind, LayoutKind::Grid);
   EXPECT_EQ(scene.characters.layout.spacing, LayoutSpec{}.spacing);
   EXPECT_EQ(scene.characters.layout.columns, 0);
@@ -332,9 +332,9 @@ TEST(ParseSceneErrors, EveryBadValueIsRejected) {
       {R"({"characters": {"count": 1}, "camera": {"far": 1e999}})", "number out of range"},
       // skeleton references
       {R"({"characters": {"count": 1, "skeleton": "robot"}})",
-       "characters.skeleton: unknown builtin skeleton \"robot\"; builtin skeletons: arm2, humanoid, tentacle (or give a path "
+       "characters.kinds.at(0).skeleton: unknown builtin skeleton \"robot\"; builtin skeletons: arm2, humanoid, tentacle (or give a path "
        "ending in .json)"},
-      {R"({"characters": {"count": 1, "skeleton": 3}})", "characters.skeleton: expected a string, got 3"},
+      {R"({"characters": {"count": 1, "skeleton": 3}})", "characters.kinds.at(0).skeleton: expected a string, got 3"},
   };
   for (const auto& [json, message] : cases) {
     const std::string error = error_of(json);
@@ -370,7 +370,7 @@ TEST_F(SceneFileTest, SkeletonFileIsResolvedAgainstTheSceneFolder) {
     {"name": "top", "parent": "root", "offset": [0, 0.5, 0]}]})");
   const fs::path scene =
       write("scenes/s.json", R"({"characters": {"count": 2, "skeleton": "../rigs/stick.json"}})");
-  const Skeleton& skeleton = load_scene(scene).characters.skeleton;
+  const Skeleton& skeleton = load_scene(scene).characters.kinds.at(0).skeleton;
   EXPECT_EQ(skeleton.name, "stick");
   ASSERT_EQ(skeleton.joints.size(), 2u);
   EXPECT_EQ(skeleton.rest_positions()[1], glm::vec3(0, 1.5f, 0));
@@ -380,7 +380,7 @@ TEST_F(SceneFileTest, MissingSkeletonFileIsNamed) {
   const fs::path scene =
       write("scenes/s.json", "{\"characters\": {\"count\": 2,\n  \"skeleton\": \"rigs/none.json\"}}");
   const std::string expected_path = (dir_ / "scenes" / "rigs" / "none.json").string();
-  EXPECT_EQ(error_of_file(scene), scene.string() + ":2:15: characters.skeleton: " + expected_path +
+  EXPECT_EQ(error_of_file(scene), scene.string() + ":2:15: characters.kinds.at(0).skeleton: " + expected_path +
                                       ": cannot open skeleton file: No such file or directory");
 }
 

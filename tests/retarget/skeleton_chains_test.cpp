@@ -263,9 +263,9 @@ TEST(BuiltinSkeletons, HumanoidHasLimbChainsAndBendingLimits) {
       out.push_back(humanoid.joints[static_cast<std::size_t>(j)].name);
     return out;
   };
-  EXPECT_THAT(names("left_arm"), ElementsAre("left_shoulder", "left_upper_arm", "left_forearm", "left_hand"));
-  EXPECT_THAT(names("right_arm"),
-              ElementsAre("right_shoulder", "right_upper_arm", "right_forearm", "right_hand"));
+  // The arms are the paper's two-link arm (shoulder, elbow, effector): the clavicle stays still.
+  EXPECT_THAT(names("left_arm"), ElementsAre("left_upper_arm", "left_forearm", "left_hand"));
+  EXPECT_THAT(names("right_arm"), ElementsAre("right_upper_arm", "right_forearm", "right_hand"));
   EXPECT_THAT(names("left_leg"), ElementsAre("left_upper_leg", "left_lower_leg", "left_foot"));
   EXPECT_THAT(names("right_leg"), ElementsAre("right_upper_leg", "right_lower_leg", "right_foot"));
   const auto positions = humanoid.rest_positions();

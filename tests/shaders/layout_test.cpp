@@ -45,26 +45,47 @@ void expect_layout(const std::string& name, std::size_t cpp_size, const std::vec
 
 TEST(SharedLayout, FrameUniforms) {
   expect_layout("FrameUniforms", sizeof(crowd::gpu::FrameUniforms),
-                {CROWD_MEMBER(FrameUniforms, view), CROWD_MEMBER(FrameUniforms, projection),
-                 CROWD_MEMBER(FrameUniforms, view_projection), CROWD_MEMBER(FrameUniforms, frustum),
-                 CROWD_MEMBER(FrameUniforms, camera_position), CROWD_MEMBER(FrameUniforms, light_direction),
-                 CROWD_MEMBER(FrameUniforms, light_color), CROWD_MEMBER(FrameUniforms, sky_color),
-                 CROWD_MEMBER(FrameUniforms, ground_color), CROWD_MEMBER(FrameUniforms, grid_color),
-                 CROWD_MEMBER(FrameUniforms, background),
-                 CROWD_MEMBER(FrameUniforms, skeleton_bounds), CROWD_MEMBER(FrameUniforms, counts)});
+                {CROWD_MEMBER(FrameUniforms, view), CROWD_MEMBER(FrameUniforms, projection), CROWD_MEMBER(FrameUniforms, view_projection), CROWD_MEMBER(FrameUniforms, frustum), CROWD_MEMBER(FrameUniforms, camera_position), CROWD_MEMBER(FrameUniforms, light_direction), CROWD_MEMBER(FrameUniforms, light_color), CROWD_MEMBER(FrameUniforms, sky_color), CROWD_MEMBER(FrameUniforms, ground_color), CROWD_MEMBER(FrameUniforms, grid_color), CROWD_MEMBER(FrameUniforms, background), CROWD_MEMBER(FrameUniforms, time), CROWD_MEMBER(FrameUniforms, counts), CROWD_MEMBER(FrameUniforms, addresses)});
+}
+
+TEST(SharedLayout, SurfaceGpu) {
+  expect_layout("SurfaceGpu", sizeof(crowd::gpu::SurfaceGpu),
+                {CROWD_MEMBER(SurfaceGpu, origin), CROWD_MEMBER(SurfaceGpu, center), CROWD_MEMBER(SurfaceGpu, u_axis), CROWD_MEMBER(SurfaceGpu, v_axis)});
+}
+
+TEST(SharedLayout, MotionUniforms) {
+  expect_layout("MotionUniforms", sizeof(crowd::gpu::MotionUniforms),
+                {CROWD_MEMBER(MotionUniforms, source), CROWD_MEMBER(MotionUniforms, source_grid), CROWD_MEMBER(MotionUniforms, grid_cells), CROWD_MEMBER(MotionUniforms, timing), CROWD_MEMBER(MotionUniforms, ik)});
 }
 
 TEST(SharedLayout, SkeletonJoint) {
   expect_layout("SkeletonJoint", sizeof(crowd::gpu::SkeletonJoint),
-                {CROWD_MEMBER(SkeletonJoint, rest_offset), CROWD_MEMBER(SkeletonJoint, radius),
-                 CROWD_MEMBER(SkeletonJoint, parent), CROWD_MEMBER(SkeletonJoint, color_rgba8),
-                 CROWD_MEMBER(SkeletonJoint, sphere_radius), CROWD_MEMBER(SkeletonJoint, draws_parent_sphere)});
+                {CROWD_MEMBER(SkeletonJoint, rest_offset), CROWD_MEMBER(SkeletonJoint, radius), CROWD_MEMBER(SkeletonJoint, parent), CROWD_MEMBER(SkeletonJoint, color_rgba8), CROWD_MEMBER(SkeletonJoint, sphere_radius), CROWD_MEMBER(SkeletonJoint, draws_parent_sphere), CROWD_MEMBER(SkeletonJoint, limit_axis), CROWD_MEMBER(SkeletonJoint, limit_kind), CROWD_MEMBER(SkeletonJoint, limit_min), CROWD_MEMBER(SkeletonJoint, limit_max), CROWD_MEMBER(SkeletonJoint, lod_bone), CROWD_MEMBER(SkeletonJoint, coarse_parent)});
+}
+
+TEST(SharedLayout, KindGpu) {
+  expect_layout("KindGpu", sizeof(crowd::gpu::KindGpu),
+                {CROWD_MEMBER(KindGpu, joints), CROWD_MEMBER(KindGpu, chains), CROWD_MEMBER(KindGpu, drive_info), CROWD_MEMBER(KindGpu, pole)});
 }
 
 TEST(SharedLayout, CharacterGpu) {
   expect_layout("CharacterGpu", sizeof(crowd::gpu::CharacterGpu),
-                {CROWD_MEMBER(CharacterGpu, position), CROWD_MEMBER(CharacterGpu, yaw),
-                 CROWD_MEMBER(CharacterGpu, tint), CROWD_MEMBER(CharacterGpu, scale)});
+                {CROWD_MEMBER(CharacterGpu, position), CROWD_MEMBER(CharacterGpu, yaw), CROWD_MEMBER(CharacterGpu, tint), CROWD_MEMBER(CharacterGpu, phase), CROWD_MEMBER(CharacterGpu, bounds_center), CROWD_MEMBER(CharacterGpu, bounds_radius), CROWD_MEMBER(CharacterGpu, kind), CROWD_MEMBER(CharacterGpu, first_joint), CROWD_MEMBER(CharacterGpu, first_drive), CROWD_MEMBER(CharacterGpu, speed)});
+}
+
+TEST(SharedLayout, DriveGpu) {
+  expect_layout("DriveGpu", sizeof(crowd::gpu::DriveGpu),
+                {CROWD_MEMBER(DriveGpu, chain_root), CROWD_MEMBER(DriveGpu, height_scale), CROWD_MEMBER(DriveGpu, target), CROWD_MEMBER(DriveGpu, target_grid), CROWD_MEMBER(DriveGpu, reach)});
+}
+
+TEST(SharedLayout, DriveResultGpu) {
+  expect_layout("DriveResultGpu", sizeof(crowd::gpu::DriveResultGpu),
+                {CROWD_MEMBER(DriveResultGpu, target_world), CROWD_MEMBER(DriveResultGpu, error), CROWD_MEMBER(DriveResultGpu, clamped), CROWD_MEMBER(DriveResultGpu, status), CROWD_MEMBER(DriveResultGpu, iterations), CROWD_MEMBER(DriveResultGpu, pad0)});
+}
+
+TEST(SharedLayout, StatsPartial) {
+  expect_layout("StatsPartial", sizeof(crowd::gpu::StatsPartial),
+                {CROWD_MEMBER(StatsPartial, values)});
 }
 
 TEST(SharedLayout, CapsuleInstance) {
@@ -80,7 +101,7 @@ TEST(SharedLayout, DrawArgs) {
                 {CROWD_MEMBER(DrawArgs, index_count), CROWD_MEMBER(DrawArgs, instance_count),
                  CROWD_MEMBER(DrawArgs, first_index), CROWD_MEMBER(DrawArgs, vertex_offset),
                  CROWD_MEMBER(DrawArgs, first_instance), CROWD_MEMBER(DrawArgs, visible_characters),
-                 CROWD_MEMBER(DrawArgs, capsule_count), CROWD_MEMBER(DrawArgs, pad0)});
+                 CROWD_MEMBER(DrawArgs, capsule_count), CROWD_MEMBER(DrawArgs, coarse_characters)});
   // The indirect command must be a prefix that Vulkan reads as VkDrawIndexedIndirectCommand.
   EXPECT_EQ(offsetof(crowd::gpu::DrawArgs, first_instance), offsetof(VkDrawIndexedIndirectCommand, firstInstance));
 }

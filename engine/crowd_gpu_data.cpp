@@ -1,0 +1,232 @@
+#include "engine/crowd_gpu_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/packing.hpp>
+
+#include "retarget/curve_sampling.h"
+#include "retarget/input_error.h"
+
+namespace crowd::engine {
+namespace {
+
+// Bones meeting at a joint at less than this angle count as one line: the coarse level of
+// detail draws them as one capsule.
+constexpr float kCollinearCosine = 0.94f;  // about 20°
+
+std::uint32_t pack_color(glm::vec3 linear_rgb) {
+  return glm::packUnorm4x8(glm::vec4(glm::clamp(linear_rgb, 0.0f, 1.0f), 1.0f));
+}
+
+std::uint32_t limit_kind(retarget::LimitKind kind) {
+  switch (kind) {
+    case retarget::LimitKind::Hinge: return 1;
+    case retarget::LimitKind::Cone: return 2;
+    case retarget::LimitKind::None: break;
+  }
+  return 0;
+}
+
+gpu::SurfaceGpu pack_surface(const retarget::MotionSurface& s) {
+  gpu::SurfaceGpu g{};
+  g.origin = glm::vec4(s.origin, s.kind == retarget::SurfaceKind::Sphere ? 1.0f : 0.0f);
+  g.center = glm::vec4(s.center, s.radius);
+  g.u_axis = glm::vec4(s.u_axis, 0.0f);
+  g.v_axis = glm::vec4(s.v_axis, 0.0f);
+  return g;
+}
+
+// (u0, v0, Δu, Δv), the cell size computed as GridMapping computes it.
+glm::vec4 pack_grid(const retarget::SourceGrid& grid) {
+  return {grid.u0, grid.v0, (grid.u1 - grid.u0) / static_cast<float>(grid.columns),
+          (grid.v1 - grid.v0) / static_cast<float>(grid.rows)};
+}
+
+// Which joints the coarse level of detail keeps: the root, leaves, branch points, every joint
+// of a driven chain, and joints where the skeleton bends at rest. The rest (a spine segment, a
+// knee between collinear bones) are merged into the bone through them.
+std::vector<bool> coarse_joints(const retarget::Skeleton& skeleton, std::span<const retarget::DriveSpec> drives) {
+  const std::size_t n = skeleton.joints.size();
+  std::vector<int> children(n, 0), only_child(n, -1);
+  for (std::size_t j = 1; j < n; ++j) {
+    const auto p = static_cast<std::size_t>(skeleton.joints[j].parent);
+    ++children[p];
+    only_child[p] = static_cast<int>(j);
+  }
+  std::vector<bool> kept(n, false);
+  for (const auto& drive : drives)
+    for (const int j : skeleton.chains[static_cast<std::size_t>(drive.chain)].joints) kept[static_cast<std::size_t>(j)] = true;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (j == 0 || children[j] != 1) {
+      kept[j] = true;
+      continue;
+    }
+    const glm::vec3 in = skeleton.joints[j].rest_offset;
+    const glm::vec3 out = skeleton.joints[static_cast<std::size_t>(only_child[j])].rest_offset;
+    const float li = glm::length(in), lo = glm::length(out);
+    if (li <= 0.0f || lo <= 0.0f || glm::dot(in, out) < kCollinearCosine * li * lo) kept[j] = true;
+  }
+  return kept;
+}
+
+}  // namespace
+
+glm::vec4 character_bounds(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
+                           const retarget::Character& character) {
+  const auto& kind = scene.characters.kinds[static_cast<std::size_t>(character.kind)];
+  const auto& skeleton = kind.skeleton;
+  const retarget::Proportions proportions = retarget::character_proportions(scene.characters, character);
+  const std::vector<glm::vec3> rest = skeleton.rest_positions(proportions);
+  float widest = 0.0f;
+  for (std::size_t j = 0; j < rest.size(); ++j)
+    widest = std::max({widest, skeleton.joints[j].radius * proportions.bone_scale[j],
+                       skeleton.joint_sphere_radius(static_cast<int>(j)) * proportions.bone_scale[j]});
+  struct Ball {
+    glm::vec3 center;
+    float radius;
+  };
+  std::vector<Ball> balls;
+  for (const glm::vec3& p : rest) balls.push_back({p, 0.0f});
+  for (const auto& drive : motion.drives(character.kind)) {
+    const auto& chain = skeleton.chains[static_cast<std::size_t>(drive.chain)];
+    float reach = 0.0f;
+    for (const float l : skeleton.chain_bone_lengths(chain, proportions)) reach += l;
+    balls.push_back({rest[static_cast<std::size_t>(chain.joints.front())], reach});
+  }
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const Ball& b : balls) {
+    lo = glm::min(lo, b.center - b.radius);
+    hi = glm::max(hi, b.center + b.radius);
+  }
+  const glm::vec3 center = 0.5f * (lo + hi);
+  float radius = 0.0f;
+  for (const Ball& b : balls) radius = std::max(radius, glm::length(b.center - center) + b.radius);
+  return {center, radius + widest};
+}
+
+CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
+                        std::span<const retarget::Character> characters) {
+  CrowdGpuData data;
+  const auto& spec = scene.characters;
+  std::vector<std::uint32_t> kind_first_joint;
+  for (std::size_t k = 0; k < spec.kinds.size(); ++k) {
+    const auto& kind = spec.kinds[k];
+    const auto& skeleton = kind.skeleton;
+    const auto drives = motion.drives(static_cast<int>(k));
+    if (skeleton.joints.size() > CROWD_MAX_JOINTS)
+      throw retarget::InputError("kind \"" + kind.name + "\": " + std::to_string(skeleton.joints.size()) +
+                                 " joints, more than the GPU crowd's " + std::to_string(CROWD_MAX_JOINTS));
+    gpu::KindGpu g{};
+    const auto first = static_cast<std::uint32_t>(data.skeleton.size());
+    kind_first_joint.push_back(first);
+    const std::vector<bool> kept = coarse_joints(skeleton, drives);
+    std::uint32_t coarse_bones = 0;
+    for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+      const auto& joint = skeleton.joints[j];
+      gpu::SkeletonJoint s{};
+      s.rest_offset = joint.rest_offset;
+      s.radius = joint.radius;
+      s.parent = joint.parent;
+      s.color_rgba8 = joint.color ? pack_color(*joint.color) : 0u;
+      s.sphere_radius = skeleton.joint_sphere_radius(static_cast<int>(j));
+      s.limit_axis = joint.limit.axis;
+      s.limit_kind = limit_kind(joint.limit.kind);
+      s.limit_min = joint.limit.min_angle;
+      s.limit_max = joint.limit.max_angle;
+      s.lod_bone = j > 0 && kept[j] ? 1u : 0u;
+      int coarse_parent = joint.parent;
+      while (coarse_parent > 0 && !kept[static_cast<std::size_t>(coarse_parent)])
+        coarse_parent = skeleton.joints[static_cast<std::size_t>(coarse_parent)].parent;
+      s.coarse_parent = coarse_parent;
+      coarse_bones += s.lod_bone;
+      data.skeleton.push_back(s);
+    }
+    // The root has no bone ending at it: its first child's bone draws its sphere.
+    for (std::size_t j = 1; j < skeleton.joints.size(); ++j)
+      if (skeleton.joints[j].parent == 0) {
+        data.skeleton[first + j].draws_parent_sphere = 1;
+        break;
+      }
+    g.joints = glm::uvec4(first, skeleton.joints.size(), drives.size(), coarse_bones);
+    for (int d = 0; d < static_cast<int>(drives.size()); ++d) {
+      const auto& chain = skeleton.chains[static_cast<std::size_t>(drives[static_cast<std::size_t>(d)].chain)];
+      const std::size_t bones = chain.joints.size() - 1;
+      if (bones > CROWD_MAX_CHAIN_BONES)
+        throw retarget::InputError("kind \"" + kind.name + "\": chain \"" + chain.name + "\" has " +
+                                   std::to_string(bones) + " bones, more than the GPU crowd's " +
+                                   std::to_string(CROWD_MAX_CHAIN_BONES));
+      const auto chain_first = static_cast<std::uint32_t>(data.chain_joints.size());
+      for (const int j : chain.joints) data.chain_joints.push_back(static_cast<std::uint32_t>(j));
+      const bool two_bone = bones == 2 && scene.motion.solver == retarget::ChainSolver::Auto;
+      g.chains[2 * d] = chain_first;
+      g.chains[2 * d + 1] = static_cast<std::uint32_t>(bones);
+      g.drive_info[d] = two_bone ? 0u : 1u;
+      g.drive_info[2 + d] = drives[static_cast<std::size_t>(d)].mirrored ? 1u : 0u;
+      g.pole[d] = glm::vec4(chain.pole.value_or(glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f);
+    }
+    data.kinds.push_back(g);
+  }
+  if (data.chain_joints.empty()) data.chain_joints.push_back(0);  // no empty storage buffers
+
+  // The curve, shared by every character.
+  data.curve.push_back(glm::vec4(0.0f));
+  if (scene.motion.enabled) {
+    const auto& curve = motion.curve(false);
+    data.curve.clear();
+    for (const auto& v : curve.vertices) data.curve.emplace_back(v.position, v.time);
+    gpu::MotionUniforms& m = data.motion;
+    m.source[0] = pack_surface(curve.surface);
+    m.source[1] = pack_surface(motion.curve(true).surface);
+    m.source_grid[0] = pack_grid(curve.grid);
+    m.source_grid[1] = pack_grid(motion.curve(true).grid);
+    retarget::PlaybackMode mode = scene.motion.playback;
+    if (mode == retarget::PlaybackMode::Auto)
+      mode = curve.closed ? retarget::PlaybackMode::Loop : retarget::PlaybackMode::PingPong;
+    const std::uint32_t playback = mode == retarget::PlaybackMode::Loop ? 1u : mode == retarget::PlaybackMode::PingPong ? 2u : 3u;
+    m.grid_cells = glm::uvec4(curve.grid.columns, curve.grid.rows, curve.vertices.size(), playback);
+    m.timing = glm::vec4(curve.vertices.front().time, retarget::playback_length(curve), curve.closed ? 1.0f : 0.0f,
+                         curve.period);
+    m.ik = glm::vec4(scene.motion.tolerance, static_cast<float>(scene.motion.iterations), 0.0f, 0.0f);
+  }
+
+  // Per character.
+  data.characters.reserve(characters.size());
+  for (const auto& character : characters) {
+    const auto& kind = spec.kinds[static_cast<std::size_t>(character.kind)];
+    const auto drives = motion.drives(character.kind);
+    gpu::CharacterGpu g{};
+    g.position = character.position;
+    g.yaw = character.yaw;
+    g.tint = character.tint;
+    g.phase = character.phase;
+    g.speed = character.speed;
+    const glm::vec4 bounds = character_bounds(scene, motion, character);
+    g.bounds_center = glm::vec3(bounds);
+    g.bounds_radius = bounds.w;
+    g.kind = static_cast<std::uint32_t>(character.kind);
+    g.first_joint = static_cast<std::uint32_t>(data.joint_count);
+    g.first_drive = static_cast<std::uint32_t>(data.drive_count);
+    const retarget::Proportions proportions = retarget::character_proportions(spec, character);
+    data.bone_scales.insert(data.bone_scales.end(), proportions.bone_scale.begin(), proportions.bone_scale.end());
+    for (std::size_t d = 0; d < drives.size(); ++d) {
+      const retarget::CharacterRetarget r = motion.make_drive(character, d);
+      gpu::DriveGpu drive{};
+      drive.chain_root = r.chain_root;
+      drive.height_scale = r.mapping.height_scale();
+      drive.target = pack_surface(r.mapping.target());
+      drive.target_grid = pack_grid(r.mapping.target_grid());
+      drive.reach = glm::vec4(r.reach.min_reach, r.reach.max_reach, 0.0f, 0.0f);
+      data.drives.push_back(drive);
+    }
+    data.characters.push_back(g);
+    data.joint_count += kind.skeleton.joints.size();
+    data.drive_count += drives.size();
+    data.bone_count += kind.skeleton.joints.size() - 1;
+  }
+  return data;
+}
+
+}  // namespace crowd::engine

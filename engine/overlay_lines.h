@@ -1,0 +1,47 @@
+// The overlays of a scene (scenes/README.md, "overlays"): for each selected character, its mapped
+// curve (the stored curve carried through its grid mapping, before the reach clamp) and its
+// target surface grid, plus the stored curve itself at the first selected character's chain
+// root. They do not move (the mapping is fixed per character), so the lines are built once on the
+// CPU with the reference code (retarget/grid_mapping.h) and drawn as one line list.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/vec4.hpp>
+#include <vulkan/vulkan.h>
+
+#include "engine/buffer.h"
+#include "engine/context.h"
+#include "engine/unique_handle.h"
+#include "retarget/crowd.h"
+#include "retarget/crowd_motion.h"
+#include "retarget/scene.h"
+
+namespace crowd::engine {
+
+struct LineVertex {
+  glm::vec4 position;  // world, w unused
+  glm::vec4 color;     // linear RGB
+};
+
+// The overlay line list (pairs of vertices) for `scene`'s selected characters.
+std::vector<LineVertex> overlay_line_vertices(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
+                                              std::span<const retarget::Character> characters);
+
+class OverlayLines {
+ public:
+  // `set_layout` is the crowd frame's descriptor set layout (the lines read FrameUniforms).
+  OverlayLines(const Context& context, const retarget::Scene& scene, const retarget::CrowdMotion& motion,
+               std::span<const retarget::Character> characters, VkDescriptorSetLayout set_layout);
+  // Inside the crowd's rendering, with its descriptor set bound at set 0 of a compatible layout.
+  void draw(VkCommandBuffer cmd, VkDescriptorSet set) const;
+
+ private:
+  std::uint32_t vertex_count_ = 0;
+  Buffer vertices_;
+  UniqueHandle<VkPipelineLayout> layout_;
+  UniqueHandle<VkPipeline> pipeline_;
+};
+
+}  // namespace crowd::engine

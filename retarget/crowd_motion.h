@@ -1,0 +1,71 @@
+// The CPU reference of a whole crowd frame: every character of a scene driven by the ONE stored
+// curve (paper II.B steps 4–7 and II.B.3 per driven chain, retarget/character_retarget.h), then
+// posed by forward kinematics into world space. This is the judge the GPU crowd
+// (shaders/crowd_pose.comp) is tested against, and what `crowd render --dump-poses` can be
+// checked with.
+//
+// Posing (the paper's T_Bone hierarchy; rest rotations are identity): each joint's global
+// rotation is its parent's, except along a solved chain, where the chain's joints take the
+// solved positions and rotations G_i (retarget/ik_chain.h); any other joint hangs off its parent
+// by its scaled rest offset turned by the parent's global rotation. So a hand's fingers follow a
+// solved forearm, and a character whose kind has no motion stands at rest. The character frame
+// goes to the world by the character's yaw about +Y, then its position.
+#pragma once
+#include <span>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include "retarget/character_retarget.h"
+#include "retarget/crowd.h"
+#include "retarget/scene.h"
+
+namespace crowd::retarget {
+
+// One chain of a kind that the curve drives.
+struct DriveSpec {
+  int chain = 0;          // index into the kind's skeleton.chains
+  bool mirrored = false;  // follows the mirrored curve (retarget/curve_mirror.h)
+};
+
+// What every character of the crowd shares: the curve and its mirror image, and per kind the
+// driven chains. Holds no per-character state, so it is small at any crowd size.
+class CrowdMotion {
+ public:
+  CrowdMotion(const Scene& scene);  // the scene must outlive this
+
+  const Scene& scene() const { return *scene_; }
+  const VectorCurve& curve(bool mirrored) const { return mirrored ? mirrored_ : scene_->motion.curve; }
+  std::span<const DriveSpec> drives(int kind) const { return drives_.at(static_cast<std::size_t>(kind)); }
+  bool enabled() const { return scene_->motion.enabled; }
+
+  // The per-character retarget of drive `d` of `character` (built on demand: cheap, and keeps
+  // memory O(curve) here). Throws InputError for bad proportions.
+  CharacterRetarget make_drive(const Character& character, std::size_t d) const;
+
+ private:
+  const Scene* scene_;
+  VectorCurve mirrored_;
+  std::vector<std::vector<DriveSpec>> drives_;  // per kind
+};
+
+struct DrivePose {
+  glm::vec3 target_world{0.0f};  // after the reach clamp: what the chain was solved for
+  bool clamped = false;
+  IkResult ik;
+};
+
+// The character's pose at `seconds` of scene time: world positions of its kind's joints (size
+// = joint count) and one DrivePose per drive (size = drives(kind).size()). `retargets` holds the
+// character's make_drive results in drive order. Allocates only small scratch vectors.
+void pose_character(const CrowdMotion& motion, const Character& character, std::span<const CharacterRetarget> retargets,
+                    float seconds, std::span<glm::vec3> joints_world, std::span<DrivePose> drives);
+
+// Scene time of a frame (s): frame / fps, in float, as the GPU gets it.
+inline float frame_seconds(const RenderSpec& render, int frame) { return static_cast<float>(frame) / render.fps; }
+
+// A character's frame to the world: rotate by yaw about +Y, then translate.
+glm::vec3 character_to_world(const Character& character, glm::vec3 p);
+
+}  // namespace crowd::retarget

@@ -1,0 +1,34 @@
+// The parts of scene parsing (retarget/scene.h) that live in their own files: one reader per
+// section, plus the helpers they share. Internal to retarget/.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "retarget/json_source.h"
+#include "retarget/scene.h"
+
+namespace crowd::retarget::scene_detail {
+
+// A float as people write it: "0.5", "500", not std::to_string's "500.000000".
+std::string number_text(float value);
+std::string joined(const std::vector<std::string>& names);
+
+// The text of a file a scene refers to: `reference` relative to the scene's folder, or, for a
+// scene shipped in the binary ("builtin:default.json"), the shipped file of that name. Errors
+// name `field`. `source_name` receives the path used in later messages.
+std::string read_scene_file(const JsonField& field, const std::filesystem::path& scene_path, const std::string& what,
+                            std::string& source_name);
+
+// A number (a constant), {"min", "max"} (uniform) or {"distribution": "normal", "mean",
+// "stddev", "min", "max"}. Every value it can give lies in [lowest, highest]; `positive` also
+// requires > 0.
+Distribution read_distribution(const JsonField& field, float lowest, float highest, bool positive);
+
+bool read_bool(const JsonField& field);
+
+CharactersSpec read_characters(const JsonField& field, const std::filesystem::path& scene_path);
+MotionSpec read_motion(const JsonField& field, const std::filesystem::path& scene_path);
+OverlaySpec read_overlays(const JsonField& field, int character_count);
+
+}  // namespace crowd::retarget::scene_detail

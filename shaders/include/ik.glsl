@@ -1,0 +1,238 @@
+// GLSL twin of the CPU reference IK (retarget/ik_chain.h, ik_two_bone.h, ik_fabrik.h): the
+// analytic two-bone solve and FABRIK with joint limits, operation for operation, so that the GPU
+// crowd matches the CPU reference to float rounding. The chain being solved lives in private
+// globals (one invocation solves one chain at a time); the chain root's parent frame is the
+// character's (identity), as in retarget/character_retarget.h.
+#ifndef CROWD_IK_GLSL
+#define CROWD_IK_GLSL
+#include "joint_limits.glsl"
+
+#define CROWD_IK_REACHED 0u
+#define CROWD_IK_OUT_OF_REACH 1u
+#define CROWD_IK_LIMITED 2u
+#define CROWD_IK_ITERATION_CAP 3u
+
+vec3 chain_p[CROWD_MAX_CHAIN_BONES + 1];        // joints, root to effector (character frame)
+float chain_length[CROWD_MAX_CHAIN_BONES];
+vec3 chain_rest[CROWD_MAX_CHAIN_BONES];         // bone i's unit rest direction in G_{i-1}
+JointLimitGpu chain_limit[CROWD_MAX_CHAIN_BONES];
+vec4 chain_global[CROWD_MAX_CHAIN_BONES + 1];   // G_i after chain_rotations()
+uint chain_bones;
+bool chain_has_limits;
+
+struct IkResultGpu {
+  uint status;
+  float error;
+  uint iterations;
+};
+
+float chain_max_reach() {
+  float total = 0.0;
+  for (uint i = 0u; i < chain_bones; ++i) total += chain_length[i];
+  return total;
+}
+
+float chain_min_reach() {
+  float total = 0.0, longest = 0.0;
+  for (uint i = 0u; i < chain_bones; ++i) {
+    total += chain_length[i];
+    longest = max(longest, chain_length[i]);
+  }
+  return min(total, max(0.0, 2.0 * longest - total));
+}
+
+uint ik_classify(float error, float tolerance, float target_distance, bool limited) {
+  if (error <= tolerance) return CROWD_IK_REACHED;
+  if (target_distance > chain_max_reach() || target_distance < chain_min_reach()) return CROWD_IK_OUT_OF_REACH;
+  return limited ? CROWD_IK_LIMITED : CROWD_IK_ITERATION_CAP;
+}
+
+// ---- Two-bone (retarget/ik_two_bone.h), soften 0 -------------------------------------------
+
+vec3 perpendicular_part(vec3 v, vec3 u) {
+  vec3 part = v - u * dot(u, v);
+  float len = length(part);
+  return len > 1e-6 * length(v) && len > kMinDirectionLength ? part / len : vec3(0.0);
+}
+
+IkResultGpu solve_two_bone(vec3 target, vec3 pole) {
+  vec3 root = chain_p[0];
+  float upper = max(chain_length[0], 0.0);
+  float lower = max(chain_length[1], 0.0);
+  float reach = upper + lower;
+  float min_reach = abs(upper - lower);
+  vec3 to_target = target - root;
+  float distance = length(to_target);
+  vec3 pole_fallback = any_perpendicular(pole);
+  vec3 direction = safe_normalize(
+      to_target, safe_normalize(chain_p[2] - root, safe_normalize(chain_p[1] - root, pole_fallback)));
+  float solved = clamp(distance, min_reach, reach);
+  vec3 bend = perpendicular_part(pole, direction);
+  if (bend == vec3(0.0)) bend = perpendicular_part(chain_p[1] - root, direction);
+  if (bend == vec3(0.0)) bend = any_perpendicular(direction);
+  float along = 0.0;
+  if (solved >= reach)
+    along = upper;
+  else if (solved <= kMinDirectionLength)
+    along = 0.0;
+  else if (solved <= min_reach)
+    along = upper >= lower ? upper : -upper;
+  else
+    along = clamp((upper - lower) * (upper + lower) / (2.0 * solved) + 0.5 * solved, -upper, upper);
+  float off = sqrt(max((upper - along) * (upper + along), 0.0));
+  bool reachable = distance >= min_reach && distance <= reach;
+  chain_p[1] = root + direction * along + bend * off;
+  chain_p[2] = reachable && solved == distance ? target : root + direction * solved;
+  IkResultGpu result;
+  result.error = length(chain_p[2] - target);
+  result.status = !reachable ? CROWD_IK_OUT_OF_REACH : solved < distance ? CROWD_IK_LIMITED : CROWD_IK_REACHED;
+  result.iterations = 0u;
+  return result;
+}
+
+// ---- Shared by the iterative solvers (retarget/ik_chain.cpp, ik_detail) ---------------------
+
+vec3 bone_direction(uint i, vec3 fallback) { return safe_normalize(chain_p[i + 1u] - chain_p[i], fallback); }
+
+vec4 next_frame(vec4 frame, vec3 rest_direction, vec3 world_direction) {
+  vec3 local_direction = quat_rotate(quat_conjugate(frame), world_direction);
+  return quat_normalize(quat_mul(frame, minimal_rotation(rest_direction, local_direction)));
+}
+
+vec4 frame_before(uint first) {
+  vec4 frame = kQuatIdentity;
+  for (uint i = 0u; i < first; ++i) {
+    vec3 rest_world = quat_rotate(frame, chain_rest[i]);
+    frame = next_frame(frame, chain_rest[i], bone_direction(i, rest_world));
+  }
+  return frame;
+}
+
+bool place_outward(uint first, vec4 frame) {
+  bool limited = false;
+  for (uint i = first; i < chain_bones; ++i) {
+    vec3 rest = chain_rest[i];
+    vec3 local_direction = quat_rotate(quat_conjugate(frame), bone_direction(i, quat_rotate(frame, rest)));
+    if (chain_limit[i].kind != CROWD_LIMIT_NONE) {
+      bool moved;
+      local_direction = apply_joint_limit(chain_limit[i], rest, local_direction, moved);
+      limited = limited || moved;
+    }
+    chain_p[i + 1u] = chain_p[i] + quat_rotate(frame, local_direction) * chain_length[i];
+    frame = quat_normalize(quat_mul(frame, minimal_rotation(rest, local_direction)));
+  }
+  return limited;
+}
+
+void stretch_toward(vec3 target) {
+  vec3 root = chain_p[0];
+  vec3 fallback = safe_normalize(chain_p[chain_bones] - root, chain_rest[0]);
+  vec3 direction = safe_normalize(target - root, fallback);
+  for (uint i = 0u; i < chain_bones; ++i) chain_p[i + 1u] = chain_p[i] + direction * chain_length[i];
+}
+
+float off_line(vec3 p, vec3 root, vec3 line) {
+  vec3 v = p - root;
+  return length(v - line * dot(v, line));
+}
+
+void bend_if_straight(vec3 target) {
+  const float kStraightFraction = 1e-4;
+  const float kBendFraction = 0.1;
+  uint n = chain_bones;
+  float reach = chain_max_reach();
+  vec3 root = chain_p[0];
+  if (n < 2u || !(length(target - root) < reach * (1.0 - kStraightFraction))) return;
+  vec3 farthest = root;
+  for (uint i = 0u; i <= n; ++i)
+    if (length(chain_p[i] - root) > length(farthest - root)) farthest = chain_p[i];
+  vec3 line = safe_normalize(farthest - root, safe_normalize(target - root, vec3(0.0)));
+  float slack = kStraightFraction * reach;
+  if (off_line(target, root, line) > slack) return;
+  for (uint i = 0u; i <= n; ++i)
+    if (off_line(chain_p[i], root, line) > slack) return;
+  vec3 axis_line = line == vec3(0.0) ? chain_rest[0] : line;
+  vec3 side = any_perpendicular(axis_line);
+  for (uint j = 1u; j < n; ++j) {
+    if (chain_limit[j].kind != CROWD_LIMIT_HINGE) continue;
+    vec3 turn = cross(quat_rotate(frame_before(j), chain_limit[j].axis), axis_line);
+    if (!(length(turn) > kMinDirectionLength)) continue;
+    side = normalize(turn) * (chain_limit[j].max_angle >= -chain_limit[j].min_angle ? -1.0 : 1.0);
+    break;
+  }
+  for (uint i = 1u; i < n; ++i) {
+    float arc = sin(3.14159265 * float(i) / float(n));
+    chain_p[i] += side * (kBendFraction * reach * arc);
+  }
+}
+
+// ---- FABRIK (retarget/ik_fabrik.cpp) ---------------------------------------------------------
+
+void fabrik_place_inward(vec3 target) {
+  uint n = chain_bones;
+  vec3 root = chain_p[0];
+  chain_p[n] = target;
+  for (uint k = n; k > 0u; --k) {
+    uint i = k - 1u;
+    vec3 fallback = safe_normalize(chain_p[i + 1u] - root, chain_rest[i]);
+    vec3 direction = safe_normalize(chain_p[i + 1u] - chain_p[i], fallback);
+    if (i > 0u && chain_limit[i].kind != CROWD_LIMIT_NONE) {
+      vec3 candidate = chain_p[i + 1u] - direction * chain_length[i];
+      vec4 grandparent = frame_before(i - 1u);
+      vec3 parent_rest = chain_rest[i - 1u];
+      vec3 parent_bone = safe_normalize(candidate - chain_p[i - 1u], quat_rotate(grandparent, parent_rest));
+      vec4 parent = quat_normalize(quat_mul(
+          grandparent, minimal_rotation(parent_rest, quat_rotate(quat_conjugate(grandparent), parent_bone))));
+      bool moved;
+      vec3 allowed = apply_joint_limit(chain_limit[i], chain_rest[i],
+                                       quat_rotate(quat_conjugate(parent), direction), moved);
+      if (moved) direction = quat_rotate(parent, allowed);
+    }
+    chain_p[i] = chain_p[i + 1u] - direction * chain_length[i];
+  }
+}
+
+IkResultGpu solve_fabrik(vec3 target, float tolerance, uint max_iterations) {
+  uint n = chain_bones;
+  vec3 root = chain_p[0];
+  float distance = length(target - root);
+  tolerance = max(tolerance, 0.0);
+  IkResultGpu result;
+  result.iterations = 0u;
+  if (!chain_has_limits && distance >= chain_max_reach()) {
+    stretch_toward(target);
+    result.error = length(chain_p[n] - target);
+    result.status = ik_classify(result.error, tolerance, distance, false);
+    return result;
+  }
+  bend_if_straight(target);
+  bool limited = place_outward(0u, kQuatIdentity);
+  result.error = length(chain_p[n] - target);
+  while (result.error > tolerance && result.iterations < max_iterations) {
+    ++result.iterations;
+    vec3 previous = chain_p[n];
+    fabrik_place_inward(target);
+    chain_p[0] = root;
+    limited = place_outward(0u, kQuatIdentity);
+    result.error = length(chain_p[n] - target);
+    if (length(chain_p[n] - previous) < 1e-3 * tolerance) break;
+  }
+  result.status = ik_classify(result.error, tolerance, distance, limited);
+  return result;
+}
+
+// G_i of the posed chain (retarget/ik_chain.h, chain_rotations).
+void chain_rotations() {
+  vec4 frame = kQuatIdentity;
+  for (uint i = 0u; i < chain_bones; ++i) {
+    vec3 offset = chain_p[i + 1u] - chain_p[i];
+    vec4 local_rotation = kQuatIdentity;
+    if (length(offset) > kMinDirectionLength)
+      local_rotation = minimal_rotation(chain_rest[i], quat_rotate(quat_conjugate(frame), normalize(offset)));
+    frame = quat_normalize(quat_mul(frame, local_rotation));
+    chain_global[i] = frame;
+  }
+  chain_global[chain_bones] = frame;
+}
+
+#endif

@@ -1,0 +1,99 @@
+#include "tools/pose_dump.h"
+
+#include <system_error>
+
+#include "engine/atomic_file.h"
+#include "retarget/float_text.h"
+
+namespace crowd::tools {
+namespace {
+
+void append_xyz(std::string& line, glm::vec3 p, char separator) {
+  line += retarget::float_text(p.x);
+  line += separator;
+  line += retarget::float_text(p.y);
+  line += separator;
+  line += retarget::float_text(p.z);
+}
+
+}  // namespace
+
+PoseDump::PoseDump(std::filesystem::path path, const retarget::Scene& scene)
+    : path_(std::move(path)), temporary_(engine::temporary_name(path_)), scene_(scene) {
+  csv_ = path_.extension() == ".csv";
+  out_.open(temporary_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw engine::OutputError("--dump-poses " + path_.string() + ": cannot create the file");
+  if (csv_) out_ << "frame,character,kind,item,index,x,y,z,error,clamped\n";
+}
+
+PoseDump::~PoseDump() {
+  if (committed_) return;
+  out_.close();
+  std::error_code ignored;
+  std::filesystem::remove(temporary_, ignored);
+}
+
+void PoseDump::write_frame(int frame, std::span<const retarget::Character> characters,
+                           std::span<const gpu::CharacterGpu> layout, std::span<const glm::vec3> joints,
+                           std::span<const gpu::DriveResultGpu> drives) {
+  std::string line;
+  for (std::size_t c = 0; c < characters.size(); ++c) {
+    const auto& kind = scene_.characters.kinds[static_cast<std::size_t>(characters[c].kind)];
+    const std::size_t joint_count = kind.skeleton.joints.size();
+    const std::size_t drive_count = (c + 1 < layout.size() ? layout[c + 1].first_drive : drives.size()) - layout[c].first_drive;
+    const std::string prefix = std::to_string(frame) + "," + std::to_string(c) + "," + kind.name + ",";
+    line.clear();
+    if (csv_) {
+      for (std::size_t j = 0; j < joint_count; ++j) {
+        line += prefix;
+        line += "joint,";
+        line += kind.skeleton.joints[j].name;
+        line += ',';
+        append_xyz(line, joints[layout[c].first_joint + j], ',');
+        line += ",,\n";
+      }
+      for (std::size_t d = 0; d < drive_count; ++d) {
+        const auto& r = drives[layout[c].first_drive + d];
+        line += prefix;
+        line += "target,";
+        line += std::to_string(d);
+        line += ',';
+        append_xyz(line, r.target_world, ',');
+        line += ',';
+        line += retarget::float_text(r.error);
+        line += r.clamped ? ",1\n" : ",0\n";
+      }
+    } else {
+      line += "{\"frame\":" + std::to_string(frame) + ",\"character\":" + std::to_string(c) + ",\"kind\":\"" +
+              kind.name + "\",\"joints\":[";
+      for (std::size_t j = 0; j < joint_count; ++j) {
+        line += j ? ",[" : "[";
+        append_xyz(line, joints[layout[c].first_joint + j], ',');
+        line += ']';
+      }
+      line += "],\"targets\":[";
+      for (std::size_t d = 0; d < drive_count; ++d) {
+        const auto& r = drives[layout[c].first_drive + d];
+        line += d ? ",{\"position\":[" : "{\"position\":[";
+        append_xyz(line, r.target_world, ',');
+        line += "],\"error\":";
+        line += retarget::float_text(r.error);
+        line += r.clamped ? ",\"clamped\":true}" : ",\"clamped\":false}";
+      }
+      line += "]}\n";
+    }
+    out_ << line;
+  }
+  if (!out_) throw engine::OutputError("--dump-poses " + path_.string() + ": writing failed (disk full?)");
+}
+
+void PoseDump::commit() {
+  out_.close();
+  if (!out_) throw engine::OutputError("--dump-poses " + path_.string() + ": writing failed (disk full?)");
+  std::error_code error;
+  std::filesystem::rename(temporary_, path_, error);
+  if (error) throw engine::OutputError("--dump-poses " + path_.string() + ": " + error.message());
+  committed_ = true;
+}
+
+}  // namespace crowd::tools

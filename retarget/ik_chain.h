@@ -136,12 +136,13 @@ IkStatus classify(float error, float tolerance, float target_distance, const Rea
 // at that pace the iterations left would not close the gap. This is how a target out of reach,
 // or held off by a limit, ends before the cap.
 inline constexpr float kStallFraction = 1e-3f;
+inline constexpr float kProgressFraction = 0.1f;
 
 // The solve FABRIK and CCD share; they differ only in `pass`, one iteration over `positions`
 // that returns whether a limit was active at its end. An unlimited chain whose target is out of
 // reach is laid straight toward it without iterating (no jitter between frames); a straight
 // seed on the target's line is bent first; then passes run until the effector is within the
-// tolerance, the iterations run out, or it stalls.
+// tolerance, the iterations run out, it stalls, or a pass makes too little progress.
 template <typename Pass>
 IkResult solve_iteratively(const IkChain& chain, glm::vec3 target, const IkOptions& options,
                            std::span<glm::vec3> positions, const char* solver, Pass&& pass) {
@@ -166,9 +167,17 @@ IkResult solve_iteratively(const IkChain& chain, glm::vec3 target, const IkOptio
   while (result.error > tolerance && result.iterations < options.max_iterations) {
     ++result.iterations;
     const glm::vec3 previous = positions[n];
+    const float previous_error = result.error;
     limited = pass(positions);
     result.error = glm::length(positions[n] - target);
     if (glm::length(positions[n] - previous) < kStallFraction * tolerance) break;
+    // A pass that ends against a limit and brings the effector closer by less than
+    // kProgressFraction × tolerance ends the solve: with joint limits the passes can cycle around a target they cannot reach,
+    // or creep toward it, and where such a run is cut would otherwise depend on float rounding
+    // (the GPU crowd could not match the CPU reference). This way two solves that differ by
+    // rounding stop at most one small step apart.
+    // Without limits FABRIK and CCD only get closer, so there the cap and the stall rule suffice.
+    if (limited && previous_error - result.error < kProgressFraction * tolerance) break;
   }
   result.status = classify(result.error, tolerance, distance, reach, limited);
   return result;

@@ -73,9 +73,21 @@ MotionSpec read_motion(const JsonField& field, const fs::path& scene_path) {
   const auto surface = field.member("surface");
   const auto grid = field.member("grid");
   if (surface || grid) refit(motion.curve, surface, grid);
-  if (const auto playback = field.member("playback"))
-    motion.playback = parse_playback_mode(playback->as_string(), playback->path().dotted());
-  if (const auto ratio = field.member("ratio")) motion.ratio = parse_ratio_method(ratio->as_string(), ratio->path().dotted());
+  // The shared parsers word the expectation; the field adds file:line:column.
+  if (const auto playback = field.member("playback")) {
+    try {
+      motion.playback = parse_playback_mode(playback->as_string(), "value");
+    } catch (const InputError& e) {
+      playback->fail(e.what());
+    }
+  }
+  if (const auto ratio = field.member("ratio")) {
+    try {
+      motion.ratio = parse_ratio_method(ratio->as_string(), "value");
+    } catch (const InputError& e) {
+      ratio->fail(e.what());
+    }
+  }
   if (const auto solver = field.member("solver")) motion.solver = read_solver(*solver);
   if (const auto iterations = field.member("iterations"))
     motion.iterations = static_cast<int>(iterations->as_integer(0, 1024, "an iteration count in [0, 1024]"));

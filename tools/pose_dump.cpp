@@ -2,6 +2,8 @@
 
 #include <system_error>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/atomic_file.h"
 #include "retarget/float_text.h"
 
@@ -41,13 +43,18 @@ void PoseDump::write_frame(int frame, std::span<const retarget::Character> chara
     const auto& kind = scene_.characters.kinds[static_cast<std::size_t>(characters[c].kind)];
     const std::size_t joint_count = kind.skeleton.joints.size();
     const std::size_t drive_count = (c + 1 < layout.size() ? layout[c + 1].first_drive : drives.size()) - layout[c].first_drive;
-    const std::string prefix = std::to_string(frame) + "," + std::to_string(c) + "," + kind.name + ",";
+    // Names are the user's: quoted for CSV (RFC 4180) and escaped for JSON.
+    std::string quoted = "\"";
+    for (const char ch : kind.name) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    quoted += '"';
+    const std::string prefix = std::to_string(frame) + "," + std::to_string(c) + "," + quoted + ",";
     line.clear();
     if (csv_) {
       for (std::size_t j = 0; j < joint_count; ++j) {
         line += prefix;
-        line += "joint,";
+        line += "joint,\"";
         line += kind.skeleton.joints[j].name;
+        line += '"';
         line += ',';
         append_xyz(line, joints[layout[c].first_joint + j], ',');
         line += ",,\n";
@@ -64,8 +71,8 @@ void PoseDump::write_frame(int frame, std::span<const retarget::Character> chara
         line += r.clamped ? ",1\n" : ",0\n";
       }
     } else {
-      line += "{\"frame\":" + std::to_string(frame) + ",\"character\":" + std::to_string(c) + ",\"kind\":\"" +
-              kind.name + "\",\"joints\":[";
+      line += "{\"frame\":" + std::to_string(frame) + ",\"character\":" + std::to_string(c) + ",\"kind\":" +
+              nlohmann::json(kind.name).dump() + ",\"joints\":[";
       for (std::size_t j = 0; j < joint_count; ++j) {
         line += j ? ",[" : "[";
         append_xyz(line, joints[layout[c].first_joint + j], ',');

@@ -92,7 +92,15 @@ retarget::Scene load_and_override(const RenderOptions& options) {
     if (*options.characters > retarget::kMaxCharacters)
       throw retarget::InputError("--characters " + std::to_string(*options.characters) + ": at most " +
                                  std::to_string(retarget::kMaxCharacters) + " characters");
+    if (!scene.characters.list.empty())
+      throw retarget::InputError("--characters " + std::to_string(*options.characters) +
+                                 ": this scene places its characters in characters.list; edit the list instead");
     scene.characters.count = *options.characters;
+    for (const int index : scene.overlays.characters)
+      if (index >= scene.characters.count)
+        throw retarget::InputError("--characters " + std::to_string(*options.characters) +
+                                   ": overlays.characters selects character " + std::to_string(index) +
+                                   ", which would no longer exist");
   }
   return scene;
 }

@@ -211,11 +211,13 @@ IkResultGpu solve_fabrik(vec3 target, float tolerance, uint max_iterations) {
   while (result.error > tolerance && result.iterations < max_iterations) {
     ++result.iterations;
     vec3 previous = chain_p[n];
+    float previous_error = result.error;
     fabrik_place_inward(target);
     chain_p[0] = root;
     limited = place_outward(0u, kQuatIdentity);
     result.error = length(chain_p[n] - target);
     if (length(chain_p[n] - previous) < 1e-3 * tolerance) break;
+    if (limited && previous_error - result.error < 0.1 * tolerance) break;  // too little progress: retarget/ik_chain.h
   }
   result.status = ik_classify(result.error, tolerance, distance, limited);
   return result;

@@ -11,6 +11,16 @@ run() { "$crowd" "$@" >stdout 2>stderr; echo $?; }
 expect_status() { [[ "$1" == "$2" ]] || fail "exit status $1, expected $2"; }
 expect_in() { grep -qF -- "$2" "$1" || fail "$1 does not contain: $2"; }
 expect_nothing_written() { [[ ! -e "$1" ]] || fail "$1 was created although the command failed"; }
+# An extended regular expression, for messages that must say file:line:column.
+expect_match() { grep -qE -- "$2" "$1" || fail "$1 does not match: $2"; }
+# Nothing but the named inputs in the scratch folder: no output folder, dump, video or temporary.
+expect_only() {
+  local extra
+  extra="$(ls -A | grep -vxF -e stdout -e stderr $(printf -- '-e %s ' "$@"))"
+  [[ -z "$extra" ]] || fail "written although the command failed: $extra"
+}
+# The shipped stored curve, by absolute path, for the scenes the cases write into the scratch folder.
+wave="$source/scenes/curves/hand_wave.json"
 
 case "$case_name" in
   version)
@@ -24,13 +34,36 @@ case "$case_name" in
   info)
     expect_status "$(run info --validate)" 0; expect_in stdout "llvmpipe"; expect_in stdout "max storage buffer range" ;;
   render_default)
-    expect_status "$(run render --validate -o out --size 320x180)" 0
-    [[ -s out/frame_00000.png ]] || fail "out/frame_00000.png missing"
+    expect_status "$(run render --validate -o out --frames 0-4 --size 320x180)" 0
+    for f in 0 1 2 3 4; do [[ -s out/frame_0000$f.png ]] || fail "out/frame_0000$f.png missing"; done
     [[ -s out/stats.json ]] || fail "out/stats.json missing"
-    python3 -c 'import json,sys; s=json.load(open("out/stats.json")); assert s["characters"]>=300 and len(s["frames"])==1, s' \
-      || fail "stats.json content"
-    ls out | grep -q tmp && fail "temporary files left in out/"
-    expect_in stdout "llvmpipe"; expect_in stdout "characters" ;;
+    python3 - out/stats.json <<'PY' || fail "stats.json content"
+import json, math, sys
+s = json.load(open(sys.argv[1]))
+assert s["scene"] == "default" and s["characters"] == 300 and (s["width"], s["height"]) == (320, 180), s
+assert s["kinds"] == [{"name": "humanoid", "joints": 21, "chain": "left_arm", "mirror_chain": "right_arm"}], s["kinds"]
+assert s["curve"].endswith("curves/hand_wave.json"), s["curve"]
+assert s["capsules_max"] == 300 * 20, s["capsules_max"]  # 21 joints: 20 bones a character
+frames = s["frames"]
+assert [f["frame"] for f in frames] == [0, 1, 2, 3, 4], frames
+keys = {"frame", "wall_ms", "gpu_compute_ms", "gpu_render_ms", "characters_drawn", "characters_coarse",
+        "capsules_drawn", "chains_solved", "mean_effector_error_m", "max_effector_error_m", "clamped_fraction"}
+for f in frames:
+    assert set(f) == keys, sorted(set(f) ^ keys)
+    assert all(isinstance(f[k], (int, float)) and math.isfinite(f[k]) and f[k] >= 0 for k in keys), f
+    assert 0 < f["characters_drawn"] <= 300 and f["characters_coarse"] <= f["characters_drawn"], f
+    assert 0 < f["capsules_drawn"] <= s["capsules_max"], f
+    assert f["chains_solved"] == 600, f  # left arm and its mirror, every character
+    assert f["mean_effector_error_m"] <= f["max_effector_error_m"] < 0.05, f
+    assert f["clamped_fraction"] <= 1, f
+m = s["summary"]
+assert m["frames"] == 5 and m["frames_measured"] == 4, m
+assert math.isclose(m["max_effector_error_m"], max(f["max_effector_error_m"] for f in frames)), m
+assert abs(m["mean_effector_error_m"] - sum(f["mean_effector_error_m"] for f in frames) / 5) < 1e-9, m
+assert abs(m["clamped_fraction"] - sum(f["clamped_fraction"] for f in frames) / 5) < 1e-9, m
+PY
+    ls -A out | grep -q tmp && fail "temporary files left in out/"
+    expect_in stdout "llvmpipe"; expect_in stdout "characters"; expect_in stdout "mean error" ;;
   missing_scene)
     expect_status "$(run render no/such/scene.json -o out)" 2
     expect_in stderr "no/such/scene.json"; expect_nothing_written out ;;
@@ -60,12 +93,144 @@ case "$case_name" in
     expect_status "$(run render -o /proc/crowd-cannot-write-here)" 2   # fails even as root
     expect_in stderr "/proc/crowd-cannot-write-here" ;;
   too_many_characters)
-    expect_status "$(run render --characters 2000000 -o out/deep)" 2
-    expect_in stderr "too many"; expect_nothing_written out ;;
+    # The scene's limit is 10 000 000; the device's is lower: refused with the numbers, before
+    # the output folder (or its parents) exist.
+    expect_status "$(run render --characters 10000000 --size 64x64 --frames 0 -o out/deep)" 2
+    expect_in stderr "too many"; expect_in stderr "10000000"; expect_nothing_written out
+    expect_status "$(run render --characters 10000001 -o out)" 2
+    expect_in stderr "--characters"; expect_nothing_written out
+    expect_status "$(run render --characters 0 -o out)" 2
+    expect_in stderr "--characters"; expect_nothing_written out ;;
   no_vulkan_device)
     expect_status "$(VK_DRIVER_FILES=/nonexistent/icd.json run render -o out)" 2
     expect_in stderr "mesa-vulkan-drivers"; expect_nothing_written out
     expect_status "$(VK_DRIVER_FILES=/nonexistent/icd.json run info)" 2 ;;
+  dump_poses_jsonl)
+    expect_status "$(run render -o out --frames 3-5 --size 64x64 --characters 7 --dump-poses poses.jsonl)" 0
+    [[ -s poses.jsonl ]] || fail "poses.jsonl missing"
+    ls -A | grep -q 'tmp-' && fail "temporary files left"
+    expect_in stdout "poses.jsonl"
+    python3 - poses.jsonl out/stats.json <<'PY' || fail "pose dump content"
+import json, math, sys
+lines = open(sys.argv[1]).read().splitlines()
+stats = json.load(open(sys.argv[2]))
+assert len(lines) == 3 * 7, len(lines)  # frames x characters
+poses = [json.loads(line) for line in lines]  # every line one JSON object
+assert [(p["frame"], p["character"]) for p in poses] == [(f, c) for f in (3, 4, 5) for c in range(7)]
+for p in poses:
+    assert set(p) == {"frame", "character", "kind", "joints", "targets"}, p.keys()
+    assert p["kind"] == "humanoid", p["kind"]
+    assert len(p["joints"]) == 21 and all(len(j) == 3 and all(math.isfinite(x) for x in j) for j in p["joints"]), p
+    assert 0.3 < p["joints"][0][1] < 2.0, p["joints"][0]  # the hips, scaled 0.5 to 1.5
+    assert len(p["targets"]) == 2, p["targets"]  # left_arm, then its mirror right_arm
+    for target, hand in zip(p["targets"], (8, 12)):  # joints 8 and 12: left_hand, right_hand
+        assert set(target) == {"position", "error", "clamped"} and isinstance(target["clamped"], bool), target
+        # The error is the distance from the chain's effector, as dumped, to its target.
+        assert abs(math.dist(target["position"], p["joints"][hand]) - target["error"]) < 1e-4, (p, target)
+    # Mirror images in the character frame: both hands at the same height.
+    assert abs(p["targets"][0]["position"][1] - p["targets"][1]["position"][1]) < 1e-4, p["targets"]
+for frame in stats["frames"]:  # the dump agrees with stats.json, frame by frame
+    targets = [t for p in poses if p["frame"] == frame["frame"] for t in p["targets"]]
+    assert frame["chains_solved"] == len(targets) == 14, frame
+    assert abs(max(t["error"] for t in targets) - frame["max_effector_error_m"]) < 1e-6, frame
+    assert abs(sum(t["clamped"] for t in targets) / len(targets) - frame["clamped_fraction"]) < 1e-6, frame
+PY
+    ;;
+  dump_poses_csv)
+    # A mix of kinds: humanoids with a mirror chain, tentacles of 3 and 4 links with one chain.
+    cat > mix.json <<JSON
+{"seed": 5,
+ "characters": {"count": 12, "layout": {"kind": "ring", "radius": 4},
+   "kinds": [{"skeleton": "humanoid", "chain": "left_arm", "mirror_chain": "right_arm"},
+             {"skeleton": "tentacle", "links": {"min": 3, "max": 4}, "weight": 2}]},
+ "motion": {"curve": "$wave", "phase_s": {"min": 0, "max": 1}},
+ "render": {"width": 64, "height": 64, "frames": [0, 1]}}
+JSON
+    expect_status "$(run render mix.json -o out --dump-poses poses.csv)" 0
+    expect_status "$(run render mix.json -o out2 --dump-poses poses.jsonl)" 0
+    ls -A | grep -q 'tmp-' && fail "temporary files left"
+    python3 - poses.csv poses.jsonl "$source/scenes/skeletons/humanoid.json" <<'PY' || fail "CSV pose dump content"
+import csv, json, math, sys
+rows = list(csv.reader(open(sys.argv[1], newline="")))
+assert rows[0] == "frame,character,kind,item,index,x,y,z,error,clamped".split(","), rows[0]
+lines = [json.loads(line) for line in open(sys.argv[2])]
+humanoid = [j["name"] for j in json.load(open(sys.argv[3]))["joints"]]
+joints_of = {"humanoid": humanoid, "tentacle-3": ["base", "j1", "j2", "tip"], "tentacle-4": ["base", "j1", "j2", "j3", "tip"]}
+assert len(lines) == 2 * 12, len(lines)
+assert {p["kind"] for p in lines} <= set(joints_of) and len({p["kind"] for p in lines}) >= 2, lines
+expected = []
+for p in lines:  # the CSV holds exactly what the JSON lines hold, in the same order
+    names = joints_of[p["kind"]]
+    assert len(p["joints"]) == len(names) and len(p["targets"]) == (2 if p["kind"] == "humanoid" else 1), p
+    head = [str(p["frame"]), str(p["character"]), p["kind"]]
+    expected += [head + ["joint", n] + [repr(x) for x in j] + ["", ""] for n, j in zip(names, p["joints"])]
+    expected += [head + ["target", str(d)] + [repr(x) for x in t["position"]] + [repr(t["error"]), "1" if t["clamped"] else "0"]
+                 for d, t in enumerate(p["targets"])]
+assert len(rows) == 1 + len(expected), (len(rows), len(expected))
+for got, want in zip(rows[1:], expected):
+    assert len(got) == 10 and got[:5] == want[:5], (got, want)
+    assert [float(x) for x in got[5:8]] == [float(x) for x in want[5:8]], (got, want)
+    if got[3] == "joint":
+        assert got[8:] == ["", ""], got
+    else:
+        assert float(got[8]) == float(want[8]) >= 0 and got[9] == want[9], (got, want)
+PY
+    ;;
+  unknown_skeleton)
+    printf '{\n  "characters": {\n    "count": 4,\n    "kinds": [{"skeleton": "robot"}]\n  }\n}\n' > bad.json
+    expect_status "$(run render bad.json -o out)" 2
+    expect_match stderr 'bad\.json:4:[0-9]+: characters\.kinds\[0\]\.skeleton: '
+    expect_in stderr '"robot"'; expect_in stderr "humanoid"; expect_only bad.json
+    printf '{"characters": {"count": 4, "skeleton": "no/such/skeleton.json"}}\n' > bad.json
+    expect_status "$(run render bad.json -o out)" 2
+    expect_in stderr "characters.skeleton"; expect_in stderr "no/such/skeleton.json"; expect_only bad.json ;;
+  bad_distribution)
+    printf '{\n  "characters": {\n    "count": 4,\n    "scale": {"min": 1.5, "max": 0.5}\n  }\n}\n' > bad.json
+    expect_status "$(run render bad.json -o out)" 2
+    expect_match stderr 'bad\.json:4:[0-9]+: characters\.scale: expected min <= max'; expect_only bad.json
+    printf '{\n  "characters": {"count": 4},\n  "motion": {"curve": "%s",\n    "speed": {"distribution": "normal", "mean": 1, "stddev": 0.1, "min": 2, "max": 1}}\n}\n' "$wave" > bad.json
+    expect_status "$(run render bad.json -o out)" 2
+    expect_match stderr 'bad\.json:4:[0-9]+: motion\.speed: expected min <= max'; expect_only bad.json
+    printf '{"characters": {"count": 4, "scale": {"distribution": "normal", "mean": 1, "stddev": 0.5}}}\n' > bad.json
+    expect_status "$(run render bad.json -o out)" 2   # mean - 3 sigma < 0: the lower clamp must be given
+    expect_in stderr "characters.scale"; expect_in stderr "min"; expect_only bad.json ;;
+  missing_curve)
+    printf '{\n  "characters": {"count": 4},\n  "motion": {"curve": "curves/absent.json"}\n}\n' > bad.json
+    expect_status "$(run render bad.json -o out)" 2
+    expect_match stderr 'bad\.json:3:[0-9]+: motion\.curve: '; expect_in stderr "curves/absent.json"
+    expect_only bad.json
+    printf '{\n  "characters": {"count": 4},\n  "motion": {"curve": "wave.csv"}\n}\n' > bad.json
+    expect_status "$(run render bad.json -o out)" 2   # raw samples: refused with the command that stores them
+    expect_match stderr 'bad\.json:3:[0-9]+: motion\.curve: '; expect_in stderr "crowd curve vectorize"
+    expect_only bad.json ;;
+  malformed_curve)
+    printf '{"version": 1, "dimension": 3,\n "closed": true,\n "vertices": [\n' > curve.json
+    printf '{\n  "characters": {"count": 4},\n  "motion": {"curve": "curve.json"}\n}\n' > bad.json
+    expect_status "$(run render bad.json -o out)" 2
+    expect_match stderr 'curve\.json:[0-9]+:[0-9]+: malformed JSON'; expect_only bad.json curve.json
+    # Valid JSON, but a vertex time that is not a number: the curve file's line and the field.
+    python3 -c 'import json,sys; c=json.load(open(sys.argv[1])); c["vertices"][2]["time"]="soon"; json.dump(c, open("curve.json","w"), indent=1)' "$wave"
+    expect_status "$(run render bad.json -o out)" 2
+    expect_match stderr 'curve\.json:[0-9]+:[0-9]+: vertices\[2\]\.time'; expect_only bad.json curve.json
+    # No standard model: nothing to scale the characters by.
+    python3 -c 'import json,sys; c=json.load(open(sys.argv[1])); del c["model"]; json.dump(c, open("curve.json","w"), indent=1)' "$wave"
+    expect_status "$(run render bad.json -o out)" 2
+    expect_in stderr "motion.curve"; expect_in stderr "bone_lengths"; expect_only bad.json curve.json ;;
+  zero_count)
+    printf '{\n  "characters": {"count": 0}\n}\n' > bad.json
+    expect_status "$(run render bad.json -o out)" 2
+    expect_match stderr 'bad\.json:2:[0-9]+: characters\.count: expected a positive integer, got 0'; expect_only bad.json
+    printf '{"characters": {"list": []}}\n' > bad.json
+    expect_status "$(run render bad.json -o out)" 2
+    expect_in stderr "characters.list"; expect_only bad.json ;;
+  video_without_ffmpeg)
+    # PATH holds only an empty folder: ffmpeg cannot be found, and crowd runs by its absolute path.
+    mkdir nobin
+    [[ "$crowd" == /* ]] || crowd="$OLDPWD/$crowd"
+    expect_status "$(PATH="$PWD/nobin" run render --video x.mp4 -o out --size 64x64 --frames 0-1)" 2
+    expect_in stderr "--video x.mp4"; expect_in stderr "ffmpeg"; expect_only nobin
+    expect_status "$(PATH="$PWD/nobin" run render --video "$PWD/elsewhere.mp4" -o out --size 64x64 --frames 0)" 2
+    expect_in stderr "ffmpeg"; expect_only nobin ;;
   curve_vectorize)
     if [[ ! -f "$chromosome" ]]; then echo "SKIP ($case_name): $chromosome is absent (shared data)"; exit 0; fi
     expect_status "$(run curve vectorize "$chromosome" --method teh-chin --json)" 0

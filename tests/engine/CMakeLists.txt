@@ -1,5 +1,6 @@
 add_executable(crowd_engine_tests
   camera_test.cpp
+  crowd_parity_test.cpp
   crowd_renderer_test.cpp
   file_output_test.cpp
   golden_image_test.cpp

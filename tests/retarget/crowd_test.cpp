@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <set>
 #include <tuple>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -163,17 +165,52 @@ TEST(GenerateCrowd, ChangingOneOptionKeepsTheOtherDraws) {
 }
 
 // The contract is the same crowd on every platform, so the draws are pinned to std::mt19937_64,
-// whose sequence the standard fixes: five per character (jitter x, jitter z, heading, scale, tint).
+// whose sequence the standard fixes. Since the scene format gained kinds, motion and limb groups,
+// every character takes 19 draws, whatever the options (crowd.cpp), in this order: jitter x,
+// jitter z, heading, scale, tint (the five of the first format), then the scale's second draw
+// (every Distribution takes two), kind, phase (2), speed (2) and 2 per limb group for
+// kMaxLimbGroups groups (8). So character 1's draws start at 19, not at 5 as they did.
 TEST(GenerateCrowd, DrawsArePinnedToTheStandardEngine) {
+  constexpr std::size_t kDrawsPerCharacter = 5 + 1 + 1 + 2 + 2 + 2 * kMaxLimbGroups;
+  static_assert(kDrawsPerCharacter == 19);
   std::mt19937_64 engine(1234);
-  engine.discard(5 + 3);  // character 1's scale draw
-  const float unit = static_cast<float>(engine() >> 40) * 0x1p-24f;
-  const std::uint64_t tint_bits = engine();
+  std::vector<std::uint64_t> draws(2 * kDrawsPerCharacter);
+  for (auto& bits : draws) bits = engine();
+  const auto unit = [&](std::size_t character, std::size_t draw) {
+    return static_cast<float>(draws[character * kDrawsPerCharacter + draw] >> 40) * 0x1p-24f;
+  };
+  const auto symmetric = [&](std::size_t character, std::size_t draw) { return 2.0f * unit(character, draw) - 1.0f; };
+
   CharactersSpec spec = spec_of(2);
   spec.palette = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  const auto crowd = generate_crowd(spec, 1234);
-  EXPECT_EQ(crowd[1].scale, 0.5f + unit * 1.0f);
-  EXPECT_EQ(crowd[1].tint, spec.palette[((tint_bits >> 32) * 3) >> 32]);
+  spec.layout.position_jitter = 0.5f;
+  spec.facing_jitter = 0.25f;
+  spec.kinds.resize(2);
+  spec.kinds[0].weight = 1.0f;
+  spec.kinds[1].weight = 3.0f;
+  spec.limbs = {{{"left_arm"}, {0.5f, 2.5f}}, {{"right_arm"}, {0.25f, 0.75f}}};
+  MotionSpec motion;
+  motion.phase = {0.0f, 2.0f};
+  motion.speed = {0.5f, 1.5f};
+  const auto crowd = generate_crowd(spec, 1234, motion);
+  ASSERT_EQ(crowd.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    SCOPED_TRACE(i);
+    const Character& c = crowd[i];
+    // Grid of 2 in 2 columns, spacing 2: x = ∓1 at z = 0, plus jitter within ±0.5 · 2 / 2.
+    EXPECT_EQ(c.position.x, (i == 0 ? -1.0f : 1.0f) + symmetric(i, 0) * 0.5f);
+    EXPECT_EQ(c.position.z, 0.0f + symmetric(i, 1) * 0.5f);
+    EXPECT_EQ(c.yaw, 0.0f + symmetric(i, 2) * 0.25f);
+    EXPECT_EQ(c.scale, 0.5f + unit(i, 3) * 1.0f);
+    EXPECT_EQ(c.tint, spec.palette[((draws[i * kDrawsPerCharacter + 4] >> 32) * 3) >> 32]);
+    // Kinds by weight: kind 0 below a quarter of the total weight.
+    EXPECT_EQ(c.kind, unit(i, 6) * 4.0 < 1.0 ? 0 : 1);
+    EXPECT_EQ(c.phase, 0.0f + unit(i, 7) * 2.0f);
+    EXPECT_EQ(c.speed, 0.5f + unit(i, 9) * 1.0f);
+    EXPECT_EQ(c.limb_scale[0], 0.5f + unit(i, 11) * 2.0f);
+    EXPECT_EQ(c.limb_scale[1], 0.25f + unit(i, 13) * 0.5f);
+    EXPECT_EQ(c.limb_scale[2], 1.0f);  // no third group
+  }
 }
 
 }  // namespace

@@ -123,25 +123,34 @@ TEST(ChainRotations, ZeroLengthBonesTurnNothingAndSpanSizesAreChecked) {
 }
 
 TEST(ChainRig, IsBuiltFromASkeletonChainWithProportions) {
+  // The humanoid's arm chains are two bones (upper_arm, forearm, hand) since the arms became
+  // what the two-bone solver drives: the shoulder is no longer part of the chain, so the rig has
+  // two lengths, three joints, and the elbow hinge bounds bone 1 (forearm to hand).
   const Skeleton humanoid = builtin_skeleton("humanoid").value();
   const Chain& arm = *humanoid.find_chain("left_arm");
+  ASSERT_EQ(arm.joints.size(), 3u);
+  EXPECT_EQ(arm.joints.front(), humanoid.find("left_upper_arm"));
+  EXPECT_EQ(arm.joints.back(), humanoid.find("left_hand"));
   Proportions proportions = uniform_proportions(humanoid, 1.0f);
   proportions.bone_scale[static_cast<std::size_t>(humanoid.find("left_forearm"))] =
-      1.2f;  // a longer upper arm
+      1.2f;  // a longer upper arm (the bone that ends at the forearm joint)
   const ChainRig rig = make_chain_rig(humanoid, arm, proportions);
-  ASSERT_EQ(rig.lengths.size(), 3u);
-  EXPECT_NEAR(rig.lengths[1], 1.2f * glm::length(glm::vec3(0.166f, -0.238f, -0.01f)), 1e-6f);
-  ASSERT_EQ(rig.rest_positions.size(), 4u);
-  EXPECT_EQ(rig.rest_positions[3],
-            humanoid.rest_positions(proportions)[static_cast<std::size_t>(humanoid.find("left_hand"))]);
-  EXPECT_EQ(rig.limits[2].kind, LimitKind::Hinge);  // the elbow, on the bone to the hand
+  ASSERT_EQ(rig.lengths.size(), 2u);
+  EXPECT_NEAR(rig.lengths[0], 1.2f * glm::length(glm::vec3(0.166f, -0.238f, -0.01f)), 1e-6f);
+  EXPECT_NEAR(rig.lengths[1], glm::length(glm::vec3(0.149f, -0.213f, 0.03f)), 1e-6f);
+  ASSERT_EQ(rig.rest_positions.size(), 3u);
+  const auto rest = humanoid.rest_positions(proportions);
+  EXPECT_EQ(rig.rest_positions[0], rest[static_cast<std::size_t>(humanoid.find("left_upper_arm"))]);
+  EXPECT_EQ(rig.rest_positions[2], rest[static_cast<std::size_t>(humanoid.find("left_hand"))]);
+  ASSERT_EQ(rig.limits.size(), 2u);
+  EXPECT_EQ(rig.limits[1].kind, LimitKind::Hinge);  // the elbow, on the bone to the hand
   EXPECT_EQ(rig.limits[0].kind, LimitKind::None);
-  for (std::size_t i = 0; i < 3; ++i)
+  for (std::size_t i = 0; i < 2; ++i)
     expect_near(rig.rest_positions[i + 1] - rig.rest_positions[i], rig.rest_directions[i] * rig.lengths[i],
                 1e-6f);
   // The rest pose is a valid seed, and solving for where the hand already is changes nothing.
   std::vector<glm::vec3> positions = rig.rest_positions;
-  const IkResult result = solve_fabrik(rig.view(), rig.rest_positions[3], IkOptions{}, positions);
+  const IkResult result = solve_fabrik(rig.view(), rig.rest_positions[2], IkOptions{}, positions);
   EXPECT_EQ(result.status, IkStatus::Reached);
   EXPECT_EQ(result.iterations, 0);
 }
@@ -150,7 +159,9 @@ TEST(ChainRig, TheHumanoidArmReachesForward) {
   const Skeleton humanoid = builtin_skeleton("humanoid").value();
   const ChainRig rig = make_chain_rig(humanoid, *humanoid.find_chain("right_arm"));
   // A point in front of the chest, a little to the right: the elbow must bend within its hinge.
-  const glm::vec3 target = rig.rest_positions[1] + glm::vec3(-0.05f, -0.1f, 0.35f);
+  // (Joint 0, the upper arm joint at the shoulder, is the chain root now that the arm chain is
+  // upper_arm, forearm, hand; it was joint 1 when the shoulder joint led the chain.)
+  const glm::vec3 target = rig.rest_positions[0] + glm::vec3(-0.05f, -0.1f, 0.35f);
   std::vector<glm::vec3> positions = rig.rest_positions;
   const IkOptions options{1e-4f, 64};
   const IkResult result = solve_fabrik(rig.view(), target, options, positions);

@@ -11,6 +11,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "retarget/crowd.h"
+#include "retarget/crowd_motion.h"
 #include "retarget/input_error.h"
 
 namespace crowd::retarget {
@@ -65,23 +66,55 @@ class SceneFileTest : public ::testing::Test {
 };
 
 TEST(BuiltinScene, DefaultHasThreeHundredHumanoids) {
+  // scenes/default.json now waves: one humanoid kind whose left arm follows the stored hand wave
+  // and whose right arm follows its mirror image; sizes are a clamped normal rather than a
+  // uniform range, arms get their own length factor, and it renders 60 frames instead of one.
   const Scene scene = builtin_scene("default");
   EXPECT_EQ(scene.name, "default");
   EXPECT_EQ(scene.seed, 7u);
   EXPECT_EQ(scene.characters.count, 300);
-  EXPECT_EQ(scene.characters.kinds.at(0).skeleton.name, "humanoid");
+  EXPECT_TRUE(scene.characters.list.empty());
+  ASSERT_EQ(scene.characters.kinds.size(), 1u);
+  const KindSpec& kind = scene.characters.kinds[0];
+  EXPECT_EQ(kind.name, "humanoid");
+  EXPECT_EQ(kind.skeleton.name, "humanoid");
+  EXPECT_EQ(kind.chain, "left_arm");
+  EXPECT_EQ(kind.mirror_chain, "right_arm");
+  EXPECT_EQ(scene.characters.layout.kind, LayoutKind::Grid);
   EXPECT_EQ(scene.characters.layout.columns, 17);
-  EXPECT_FLOAT_EQ(scene.characters.scale.min, 0.55f);
-  EXPECT_FLOAT_EQ(scene.characters.scale.max, 1.45f);
+  EXPECT_FLOAT_EQ(scene.characters.layout.spacing, 1.35f);
+  EXPECT_FLOAT_EQ(scene.characters.layout.position_jitter, 0.2f);
+  const Distribution& scale = scene.characters.scale;
+  EXPECT_EQ(scale.kind, DistributionKind::Normal);
+  EXPECT_FLOAT_EQ(scale.mean, 1.0f);
+  EXPECT_FLOAT_EQ(scale.stddev, 0.22f);
+  EXPECT_FLOAT_EQ(scale.min, 0.5f);
+  EXPECT_FLOAT_EQ(scale.max, 1.5f);
+  ASSERT_EQ(scene.characters.limbs.size(), 1u);
+  EXPECT_EQ(scene.characters.limbs[0].chains, (std::vector<std::string>{"left_arm", "right_arm"}));
+  EXPECT_EQ(scene.characters.limbs[0].scale.kind, DistributionKind::Uniform);
+  EXPECT_FLOAT_EQ(scene.characters.limbs[0].scale.min, 0.7f);
+  EXPECT_FLOAT_EQ(scene.characters.limbs[0].scale.max, 1.35f);
   EXPECT_GE(scene.characters.palette.size(), 6u);
   EXPECT_FLOAT_EQ(scene.characters.facing_jitter, 10.0f * kPi / 180.0f);
+  ASSERT_TRUE(scene.motion.enabled);
+  EXPECT_EQ(scene.motion.curve_source, "builtin:curves/hand_wave.json");
+  EXPECT_EQ(scene.motion.playback, PlaybackMode::Loop);
+  EXPECT_TRUE(scene.motion.curve.closed);
+  EXPECT_FLOAT_EQ(scene.motion.phase.min, 0.0f);
+  EXPECT_FLOAT_EQ(scene.motion.phase.max, 1.9f);
+  EXPECT_FLOAT_EQ(scene.motion.speed.min, 0.85f);
+  EXPECT_FLOAT_EQ(scene.motion.speed.max, 1.2f);
   EXPECT_FLOAT_EQ(scene.camera.fov_y, 40.0f * kPi / 180.0f);
   EXPECT_EQ(scene.render.width, 1280);
   EXPECT_EQ(scene.render.height, 720);
   EXPECT_EQ(scene.render.first_frame, 0);
-  EXPECT_EQ(scene.render.last_frame, 0);
+  EXPECT_EQ(scene.render.last_frame, 59);
 }
 
+// Every joint sphere of every character, at rest and in the waving pose of several frames of
+// the render, lies inside the view (heads, hands and feet included), and the smallest adult in
+// the back row is still dozens of pixels tall.
 TEST(BuiltinScene, DefaultCameraFramesTheWholeCrowdAndPeopleReadAsPeople) {
   const Scene scene = builtin_scene("default");
   const auto& camera = scene.camera;
@@ -90,26 +123,45 @@ TEST(BuiltinScene, DefaultCameraFramesTheWholeCrowdAndPeopleReadAsPeople) {
       glm::perspective(camera.fov_y, aspect, camera.near_plane, camera.far_plane) *
       glm::lookAt(camera.position, camera.target, glm::vec3(0, 1, 0));
   const Skeleton& skeleton = scene.characters.kinds.at(0).skeleton;
-  const auto rest = skeleton.rest_positions();
-  float lowest_pixel_height = 1e9f;
-  for (const Character& c : generate_crowd(scene.characters, scene.seed)) {
-    const glm::mat4 model = glm::scale(
-        glm::rotate(glm::translate(glm::mat4(1), c.position), c.yaw, {0, 1, 0}), glm::vec3(c.scale));
-    for (std::size_t j = 0; j < rest.size(); ++j) {
+  const auto head = static_cast<std::size_t>(skeleton.find("head"));
+  const float head_radius = skeleton.joint_sphere_radius(int(head));
+  const auto crowd = generate_crowd(scene.characters, scene.seed, scene.motion);
+  ASSERT_EQ(crowd.size(), 300u);
+  const CrowdMotion motion(scene);
+  std::vector<glm::vec3> joints(skeleton.joints.size());
+  std::vector<DrivePose> drives(motion.drives(0).size());
+  const auto check_inside = [&](const Character& c, const std::vector<glm::vec3>& world, const char* pose) {
+    for (std::size_t j = 0; j < world.size(); ++j) {
+      // Joint spheres grow with the character's overall scale.
       const float r = skeleton.joint_sphere_radius(int(j)) * c.scale;
-      for (const glm::vec3 pad :
-           {glm::vec3(r, r, 0), glm::vec3(-r, -r, 0), glm::vec3(0, 0, r), glm::vec3(0, 0, -r)}) {
-        const glm::vec4 clip = view_projection * (model * glm::vec4(rest[j], 1.0f) + glm::vec4(pad, 0));
+      for (const glm::vec3 pad : {glm::vec3(r, r, 0), glm::vec3(-r, -r, 0), glm::vec3(0, 0, r), glm::vec3(0, 0, -r)}) {
+        const glm::vec4 clip = view_projection * glm::vec4(world[j] + pad, 1.0f);
         ASSERT_GT(clip.w, 0.0f);
         EXPECT_LE(std::abs(clip.x / clip.w), 0.98f)
-            << "character at x " << c.position.x << " z " << c.position.z;
+            << pose << ": character at x " << c.position.x << " z " << c.position.z << ", joint " << j;
         EXPECT_LE(std::abs(clip.y / clip.w), 0.98f)
-            << "character at x " << c.position.x << " z " << c.position.z;
+            << pose << ": character at x " << c.position.x << " z " << c.position.z << ", joint " << j;
       }
     }
+  };
+  float lowest_pixel_height = 1e9f;
+  for (const Character& c : crowd) {
+    // Rest positions with the character's proportions: its overall scale and its arms' factor.
+    const auto rest = skeleton.rest_positions(character_proportions(scene.characters, c));
+    std::vector<glm::vec3> world(rest.size());
+    for (std::size_t j = 0; j < rest.size(); ++j) world[j] = character_to_world(c, rest[j]);
+    check_inside(c, world, "rest");
+    std::vector<CharacterRetarget> retargets;
+    for (std::size_t d = 0; d < drives.size(); ++d) retargets.push_back(motion.make_drive(c, d));
+    for (const int frame : {scene.render.first_frame, 15, 30, 45, scene.render.last_frame}) {
+      pose_character(motion, c, retargets, frame_seconds(scene.render, frame), joints, drives);
+      check_inside(c, joints, "posed");
+    }
+    // Feet on the ground to the top of the head, per unit of scale.
     const glm::vec4 feet = view_projection * glm::vec4(c.position, 1.0f);
-    const glm::vec4 head = view_projection * glm::vec4(c.position + glm::vec3(0, 1.75f * c.scale, 0), 1.0f);
-    const float pixels = (head.y / head.w - feet.y / feet.w) * 0.5f * float(scene.render.height);
+    const glm::vec4 top =
+        view_projection * glm::vec4(world[head] + glm::vec3(0, head_radius * c.scale, 0), 1.0f);
+    const float pixels = (top.y / top.w - feet.y / feet.w) * 0.5f * float(scene.render.height);
     lowest_pixel_height = std::min(lowest_pixel_height, pixels / c.scale);
   }
   EXPECT_GT(lowest_pixel_height, 30.0f);  // an adult in the back row is still dozens of pixels tall
@@ -233,20 +285,21 @@ TEST(ParseSceneErrors, EveryBadValueIsRejected) {
       {R"({"name": "x"})", "missing required field \"characters\""},
       {R"({"characters": {}})", "characters: missing required field \"count\""},
       {R"({"characters": {"count": 1}, "colour": 1})",
-       "colour: unknown field; allowed fields: version, name, seed, characters, camera, light, ground, "
-       "render"},
+       "colour: unknown field; allowed fields: version, name, seed, characters, motion, overlays, camera, light, "
+       "ground, render"},
       {R"({"characters": {"count": 1, "scales": {}}})",
-       "characters.scales: unknown field; allowed fields: count, skeleton, layout, scale, facing_deg, "
-       "facing_jitter_deg, palette"},
+       "characters.scales: unknown field; allowed fields: count, list, skeleton, kinds, layout, scale, limbs, "
+       "facing_deg, facing_jitter_deg, palette"},
       {R"({"characters": {"count": 1, "layout": {"rows": 2}}})",
-       "characters.layout.rows: unknown field; allowed fields: kind, spacing, columns, center, jitter"},
+       "characters.layout.rows: unknown field; allowed fields: kind, spacing, columns, center, jitter, radius, "
+       "face_center, size, min_spacing"},
       {R"({"characters": {"count": 1}, "camera": {"fov": 40}})",
        "camera.fov: unknown field; allowed fields: position, target, fov_deg, near, far"},
       {R"({"characters": {"count": 1}, "light": {"colour": [1, 1, 1]}})", "light.colour: unknown field"},
       {R"({"characters": {"count": 1}, "ground": {"extent": 3}})", "ground.extent: unknown field"},
       {R"({"characters": {"count": 1}, "render": {"frame": 3}})", "render.frame: unknown field"},
       {R"({"characters": {"count": 1, "scale": {"min": 1, "mid": 2}}})",
-       "characters.scale.mid: unknown field"},
+       "characters.scale.mid: unknown field; allowed fields: distribution, min, max, mean, stddev"},
       {R"({"characters": 3})", "characters: expected an object, got 3"},
       {R"({"characters": {"count": "300"}})", "characters.count: expected a positive integer, got \"300\""},
       {R"({"characters": {"count": 2.5}})", "characters.count: expected a positive integer, got 2.5"},
@@ -266,16 +319,46 @@ TEST(ParseSceneErrors, EveryBadValueIsRejected) {
       // ranges
       {R"({"characters": {"count": 1, "scale": {"min": 1.5, "max": 0.5}}})",
        "characters.scale: expected min <= max, got min 1.5 and max 0.5"},
+      // A uniform distribution now needs both ends: a lone "min" no longer borrows the default
+      // "max" (scale became a Distribution, read by one reader for every random quantity).
       {R"({"characters": {"count": 1, "scale": {"min": 2}}})",
-       "characters.scale: expected min <= max, got min 2 and max 1.4"},
-      {R"({"characters": {"count": 1, "scale": {"min": 0}}})",
-       "characters.scale.min: expected a positive number, got 0"},
+       "characters.scale: missing required field \"max\""},
+      {R"({"characters": {"count": 1, "scale": {"min": 0, "max": 1}}})",
+       "characters.scale.min: expected a value > 0, got 0"},
+      {R"({"characters": {"count": 1, "scale": 0}})", "characters.scale: expected a value > 0, got 0"},
+      {R"({"characters": {"count": 1, "scale": {"min": 0.5, "max": 101}}})",
+       "characters.scale.max: expected a number in [0, 100], got 101"},
+      {R"({"characters": {"count": 1, "scale": {"distribution": "normal", "mean": 1}}})",
+       "characters.scale: missing required field \"stddev\""},
+      {R"({"characters": {"count": 1, "scale": {"distribution": "normal", "mean": 1, "stddev": -0.1}}})",
+       "characters.scale.stddev: expected a non-negative number, got -0.1"},
+      {R"({"characters": {"count": 1, "scale": {"distribution": "normal", "mean": 0.5, "stddev": 0.5}}})",
+       "characters.scale: the normal's lower clamp must be > 0: give \"min\""},
+      {R"({"characters": {"count": 1, "scale": {"min": 1, "max": 2, "mean": 1.5}}})",
+       "characters.scale: mean and stddev belong to \"distribution\": \"normal\""},
+      {R"({"characters": {"count": 1, "scale": {"distribution": "lognormal", "mean": 1, "stddev": 1}}})",
+       "characters.scale.distribution: expected \"uniform\" or \"normal\", got \"lognormal\""},
+      {R"({"characters": {"count": 1, "scale": {"distribution": "normal", "mean": 1, "stddev": 0.1, "min": 1.2, "max": 1.1}}})",
+       "characters.scale: expected min <= max, got min 1.2 and max 1.1"},
       {R"({"characters": {"count": 1, "layout": {"spacing": 0}}})",
        "characters.layout.spacing: expected a positive number, got 0"},
       {R"({"characters": {"count": 1, "layout": {"jitter": 1.5}}})",
        "characters.layout.jitter: expected a number in [0, 1], got 1.5"},
-      {R"({"characters": {"count": 1, "layout": {"kind": "ring"}}})",
-       "characters.layout.kind: expected \"grid\" (the only layout so far), got \"ring\""},
+      // Ring and random layouts exist now; an unknown kind lists the three.
+      {R"({"characters": {"count": 1, "layout": {"kind": "hexagon"}}})",
+       "characters.layout.kind: expected \"grid\", \"ring\" or \"random\", got \"hexagon\""},
+      {R"({"characters": {"count": 1, "layout": {"kind": "ring", "columns": 3}}})",
+       "characters.layout.columns: does not apply to this layout kind"},
+      {R"({"characters": {"count": 1, "layout": {"kind": "grid", "radius": 3}}})",
+       "characters.layout.radius: does not apply to this layout kind"},
+      {R"({"characters": {"count": 1, "layout": {"kind": "random", "spacing": 3}}})",
+       "characters.layout.spacing: does not apply to this layout kind"},
+      {R"({"characters": {"count": 1, "layout": {"kind": "random", "size": [3]}}})",
+       "characters.layout.size: expected [width, depth] in metres, got [3]"},
+      {R"({"characters": {"count": 1, "layout": {"kind": "random", "size": [3, 0]}}})",
+       "characters.layout.size[1]: expected a positive number, got 0"},
+      {R"({"characters": {"count": 1, "layout": {"kind": "ring", "face_center": 1}}})",
+       "characters.layout.face_center: expected true or false, got 1"},
       {R"({"characters": {"count": 1, "facing_jitter_deg": -5}})",
        "characters.facing_jitter_deg: expected a number in [0, 180], got -5"},
       {R"({"characters": {"count": 1, "facing_deg": 720}})",
@@ -332,9 +415,9 @@ TEST(ParseSceneErrors, EveryBadValueIsRejected) {
       {R"({"characters": {"count": 1}, "camera": {"far": 1e999}})", "number out of range"},
       // skeleton references
       {R"({"characters": {"count": 1, "skeleton": "robot"}})",
-       "characters.kinds.at(0).skeleton: unknown builtin skeleton \"robot\"; builtin skeletons: arm2, humanoid, tentacle (or give a path "
-       "ending in .json)"},
-      {R"({"characters": {"count": 1, "skeleton": 3}})", "characters.kinds.at(0).skeleton: expected a string, got 3"},
+       "characters.skeleton: unknown builtin skeleton \"robot\"; builtin skeletons: arm2, humanoid, tentacle (or give "
+       "a path ending in .json)"},
+      {R"({"characters": {"count": 1, "skeleton": 3}})", "characters.skeleton: expected a string, got 3"},
   };
   for (const auto& [json, message] : cases) {
     const std::string error = error_of(json);
@@ -380,7 +463,7 @@ TEST_F(SceneFileTest, MissingSkeletonFileIsNamed) {
   const fs::path scene =
       write("scenes/s.json", "{\"characters\": {\"count\": 2,\n  \"skeleton\": \"rigs/none.json\"}}");
   const std::string expected_path = (dir_ / "scenes" / "rigs" / "none.json").string();
-  EXPECT_EQ(error_of_file(scene), scene.string() + ":2:15: characters.kinds.at(0).skeleton: " + expected_path +
+  EXPECT_EQ(error_of_file(scene), scene.string() + ":2:15: characters.skeleton: " + expected_path +
                                       ": cannot open skeleton file: No such file or directory");
 }
 

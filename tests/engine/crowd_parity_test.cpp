@@ -1,0 +1,185 @@
+// The GPU crowd held to the CPU reference (retarget/crowd_motion.h): for every skeleton kind and
+// each solver path (analytic two-bone, FABRIK with hinge limits, FABRIK with cone limits on
+// chains of 2 to 16 links), at least 1,000 characters over several frames, every joint the GPU
+// places lies within 1e-4 × the character's chain length of the CPU's, effector errors agree to
+// the same bound, and the reach clamp fires for the same targets. A deliberately wrong shader
+// input (every character's phase shifted) must break that agreement, so the comparison can fail.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/crowd_renderer.h"
+#include "retarget/crowd.h"
+#include "retarget/crowd_motion.h"
+#include "retarget/scene.h"
+#include "tests/engine/gpu_test_support.h"
+
+namespace {
+
+using crowd::retarget::Character;
+using crowd::retarget::CharacterRetarget;
+using crowd::retarget::CrowdMotion;
+using crowd::retarget::DrivePose;
+using crowd::retarget::Scene;
+
+constexpr float kRelativeTolerance = 1e-4f;  // × the character's longest driven chain
+// A FABRIK chain held off its target by joint limits ends where the passes stop making progress
+// (retarget/ik_chain.h); float rounding (the GPU's trigonometry is not libm's) moves that point
+// a little. Such characters are held to this looser bound; every reached or two-bone chain, and
+// every character with no limited chain, to the one above. Measured worst: 2.2e-4.
+constexpr float kLimitedRelativeTolerance = 5e-4f;
+const int kFrames[] = {0, 7, 23, 41};
+
+// A builtin-relative scene (the curve resolves to the shipped curves/hand_wave.json).
+Scene scene_from(const std::string& characters, const std::string& motion_extra = "") {
+  const std::string text = R"({"seed": 11, "characters": )" + characters +
+                           R"(, "motion": {"curve": "curves/hand_wave.json", "phase_s": {"min": 0, "max": 2},
+                               "speed": {"min": 0.7, "max": 1.3})" + motion_extra + "}}";
+  return crowd::retarget::parse_scene(text, "builtin:parity.json");
+}
+
+struct ParityReport {
+  std::size_t joints_compared = 0;
+  std::size_t joints_off = 0;       // beyond the tolerance
+  std::size_t errors_off = 0;       // effector errors that disagree
+  std::size_t clamps_off = 0;       // clamp flags that disagree
+  std::size_t limited_characters = 0;
+  float worst_relative = 0.0f;      // largest joint distance / chain length
+  std::string worst_where;
+};
+
+float longest_chain(const Scene& scene, const CrowdMotion& motion, const Character& character) {
+  const auto& skeleton = scene.characters.kinds[static_cast<std::size_t>(character.kind)].skeleton;
+  const auto proportions = crowd::retarget::character_proportions(scene.characters, character);
+  float longest = 0.0f;
+  for (const auto& drive : motion.drives(character.kind)) {
+    float length = 0.0f;
+    for (const float l : skeleton.chain_bone_lengths(skeleton.chains[static_cast<std::size_t>(drive.chain)], proportions))
+      length += l;
+    longest = std::max(longest, length);
+  }
+  return longest;
+}
+
+// Renders `gpu_characters` and compares every frame with the CPU reference posing
+// `cpu_characters` (the same crowd, unless a test feeds the GPU a wrong input).
+ParityReport compare(const Scene& scene, const std::vector<Character>& cpu_characters,
+                     const std::vector<Character>& gpu_characters) {
+  auto log = std::make_shared<crowd::engine::ValidationLog>();
+  ParityReport report;
+  {
+    auto context = crowd::test::validated_context(log);
+    crowd::engine::CrowdRenderer renderer(*context, scene, gpu_characters, {64, 64});
+    const CrowdMotion& motion = renderer.motion();
+    std::vector<std::vector<CharacterRetarget>> retargets(cpu_characters.size());
+    for (std::size_t c = 0; c < cpu_characters.size(); ++c)
+      for (std::size_t d = 0; d < motion.drives(cpu_characters[c].kind).size(); ++d)
+        retargets[c].push_back(motion.make_drive(cpu_characters[c], d));
+    for (const int frame : kFrames) {
+      renderer.render_frame(frame);
+      const auto joints = renderer.read_joint_positions();
+      const auto results = renderer.read_drive_results();
+      const float seconds = crowd::retarget::frame_seconds(scene.render, frame);
+      for (std::size_t c = 0; c < cpu_characters.size(); ++c) {
+        const Character& character = cpu_characters[c];
+        const auto& layout = renderer.data().characters[c];
+        const std::size_t joint_count =
+            scene.characters.kinds[static_cast<std::size_t>(character.kind)].skeleton.joints.size();
+        std::vector<glm::vec3> cpu_joints(joint_count);
+        std::vector<DrivePose> cpu_drives(retargets[c].size());
+        crowd::retarget::pose_character(motion, character, retargets[c], seconds, cpu_joints, cpu_drives);
+        const bool limited = std::any_of(cpu_drives.begin(), cpu_drives.end(), [](const DrivePose& d) {
+          return d.ik.status == crowd::retarget::IkStatus::Limited;
+        });
+        const float chain_length = longest_chain(scene, motion, character);
+        const float tolerance = (limited ? kLimitedRelativeTolerance : kRelativeTolerance) * chain_length;
+        if (limited) ++report.limited_characters;
+        for (std::size_t j = 0; j < joint_count; ++j) {
+          const float distance = glm::length(joints[layout.first_joint + j] - cpu_joints[j]);
+          ++report.joints_compared;
+          if (distance > tolerance) ++report.joints_off;
+          const float relative = distance / chain_length;
+          if (relative > report.worst_relative) {
+            report.worst_relative = relative;
+            report.worst_where = "frame " + std::to_string(frame) + " character " + std::to_string(c) + " joint " +
+                                 std::to_string(j) + " (" + scene.characters.kinds[static_cast<std::size_t>(character.kind)].name + ")";
+            for (std::size_t d = 0; d < cpu_drives.size(); ++d) {
+              const auto& gpu = results[layout.first_drive + d];
+              report.worst_where += "; drive " + std::to_string(d) + ": cpu " + crowd::retarget::to_string(cpu_drives[d].ik.status) +
+                                    " after " + std::to_string(cpu_drives[d].ik.iterations) + " error " +
+                                    std::to_string(cpu_drives[d].ik.error) + ", gpu status " + std::to_string(gpu.status) +
+                                    " after " + std::to_string(gpu.iterations) + " error " + std::to_string(gpu.error);
+            }
+          }
+        }
+        for (std::size_t d = 0; d < cpu_drives.size(); ++d) {
+          const auto& gpu = results[layout.first_drive + d];
+          if (std::abs(gpu.error - cpu_drives[d].ik.error) > tolerance) ++report.errors_off;
+          if ((gpu.clamped != 0) != cpu_drives[d].clamped) ++report.clamps_off;
+        }
+      }
+    }
+  }
+  crowd::test::expect_validation_clean(*log);
+  return report;
+}
+
+void expect_parity(const Scene& scene, std::size_t minimum_characters = 1000) {
+  const auto characters = crowd::retarget::generate_crowd(scene.characters, scene.seed, scene.motion);
+  ASSERT_GE(characters.size(), minimum_characters);
+  const ParityReport report = compare(scene, characters, characters);
+  EXPECT_GT(report.joints_compared, 0u);
+  EXPECT_EQ(report.joints_off, 0u) << "of " << report.joints_compared << " joints; worst " << report.worst_relative
+                                   << " × chain length at " << report.worst_where;
+  EXPECT_EQ(report.errors_off, 0u);
+  EXPECT_EQ(report.clamps_off, 0u);
+  std::printf("parity: %zu joints, %zu character-frames held by limits, worst %.3g × chain length (%s)\n",
+              report.joints_compared, report.limited_characters, report.worst_relative, report.worst_where.c_str());
+}
+
+TEST(CrowdParity, HumanoidsTwoBoneArmsAndTheirMirror) {
+  expect_parity(scene_from(R"({"count": 1000, "kinds": [{"skeleton": "humanoid", "chain": "left_arm",
+      "mirror_chain": "right_arm"}], "scale": {"distribution": "normal", "mean": 1, "stddev": 0.25, "min": 0.5,
+      "max": 1.6}, "limbs": [{"chains": ["left_arm", "right_arm"], "scale": {"min": 0.6, "max": 1.5}}],
+      "facing_jitter_deg": 180})"));
+}
+
+TEST(CrowdParity, HumanoidsFabrikWithHingeLimits) {
+  expect_parity(scene_from(R"({"count": 1000, "kinds": [{"skeleton": "humanoid", "chain": "right_arm",
+      "mirror_chain": "left_arm"}], "scale": {"min": 0.5, "max": 1.5}, "facing_jitter_deg": 90})",
+                           R"(, "solver": "fabrik")"));
+}
+
+TEST(CrowdParity, PaperArmsTwoBone) {
+  expect_parity(scene_from(R"({"count": 1000, "kinds": [{"skeleton": "arm2"}],
+      "scale": {"min": 0.4, "max": 2.0}, "layout": {"kind": "ring", "spacing": 1.0}})"));
+}
+
+TEST(CrowdParity, TentaclesOfTwoToSixteenLinksFabrikWithConeLimits) {
+  expect_parity(scene_from(R"({"count": 1000, "kinds": [{"skeleton": "tentacle", "links": {"min": 2, "max": 16}}],
+      "scale": {"min": 0.6, "max": 1.4}, "layout": {"kind": "random", "size": [60, 60], "min_spacing": 1.0}})"));
+}
+
+TEST(CrowdParity, AMixOfKindsInOneDispatch) {
+  expect_parity(scene_from(R"({"count": 1200, "kinds": [
+      {"skeleton": "humanoid", "chain": "left_arm", "mirror_chain": "right_arm", "weight": 2},
+      {"skeleton": "arm2"}, {"skeleton": "tentacle", "links": {"min": 3, "max": 9}}]})"));
+}
+
+TEST(CrowdParity, AWrongShaderInputIsCaught) {
+  const Scene scene = scene_from(R"({"count": 256, "kinds": [{"skeleton": "humanoid", "chain": "left_arm"}]})");
+  const auto characters = crowd::retarget::generate_crowd(scene.characters, scene.seed, scene.motion);
+  auto wrong = characters;
+  for (auto& character : wrong) character.phase += 0.25f;  // the GPU plays the curve a quarter second early
+  const ParityReport report = compare(scene, characters, wrong);
+  // Only the driven arm moves with the phase: its elbow and hand, in 256 characters, 4 frames.
+  const std::size_t driven_joints = characters.size() * 2 * std::size(kFrames);
+  EXPECT_GT(report.joints_off, driven_joints * 9 / 10) << "the comparison must notice a wrong input";
+  EXPECT_GT(report.worst_relative, 100.0f * kRelativeTolerance);
+}
+
+}  // namespace

@@ -1,4 +1,5 @@
-// Golden image of the default scene at frame 0 (640x360 so the file stays small).
+// Golden images of the shipped scenes default, paper_arms and tentacles at fixed frames (640x360
+// so the files stay small), each rendered with validation and synchronization validation on.
 //
 // Tolerance: a pixel differs when a channel is off by more than 2/255, and at most 0.5% of pixels
 // may differ (LAVAPIPE.md: same Mesa/LLVM/vector width is byte-identical; across vector widths a
@@ -14,6 +15,7 @@
 #include "engine/crowd_renderer.h"
 #include "engine/png_file.h"
 #include "retarget/crowd.h"
+#include "retarget/scene.h"
 #include "tests/engine/gpu_test_support.h"
 #include "tests/engine/image_compare.h"
 
@@ -21,12 +23,19 @@ namespace {
 
 const std::filesystem::path kGoldenDir = CROWD_GOLDEN_DIR;
 
-crowd::engine::RgbaImage render_default_frame0(crowd::engine::Context& context) {
-  const auto scene = crowd::retarget::builtin_scene("default");
-  const auto characters = crowd::retarget::generate_crowd(scene.characters, scene.seed);
+const std::filesystem::path kScenesDir = std::filesystem::path(CROWD_SOURCE_DIR) / "scenes";
+
+struct GoldenCase {
+  const char* scene;  // file under scenes/
+  int frame;
+};
+
+crowd::engine::RgbaImage render_frame(crowd::engine::Context& context, const GoldenCase& golden) {
+  const auto scene = crowd::retarget::load_scene(kScenesDir / (std::string(golden.scene) + ".json"));
+  const auto characters = crowd::retarget::generate_crowd(scene.characters, scene.seed, scene.motion);
   const VkExtent2D extent{640, 360};
   crowd::engine::CrowdRenderer renderer(context, scene, characters, extent);
-  renderer.render_frame(0);
+  renderer.render_frame(golden.frame);
   const auto pixels = renderer.target().pixels();
   return {extent.width, extent.height, {pixels.begin(), pixels.end()}};
 }
@@ -39,19 +48,23 @@ std::string golden_device(const std::filesystem::path& device_file) {
   return name;
 }
 
-TEST(GoldenImage, DefaultSceneFrame0) {
+class GoldenImage : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(GoldenImage, MatchesTheStoredFrame) {
+  const GoldenCase golden_case = GetParam();
+  const std::string stem = std::string(golden_case.scene) + "_frame" + std::to_string(golden_case.frame);
   auto log = std::make_shared<crowd::engine::ValidationLog>();
   crowd::engine::RgbaImage image;
   std::string device, driver;
   {
     auto context = crowd::test::validated_context(log);
-    image = render_default_frame0(*context);
+    image = render_frame(*context, golden_case);
     device = context->facts().name;
     driver = context->facts().driver_info;
   }
   crowd::test::expect_validation_clean(*log);
-  const auto golden_path = kGoldenDir / "default_frame0.png";
-  const auto device_path = kGoldenDir / "default_frame0.device.txt";
+  const auto golden_path = kGoldenDir / (stem + ".png");
+  const auto device_path = kGoldenDir / (stem + ".device.txt");
 
   if (const char* update = std::getenv("CROWD_UPDATE_GOLDENS"); update && std::string(update) == "1") {
     crowd::engine::write_png(golden_path, image.width, image.height, image.pixels);
@@ -71,18 +84,25 @@ TEST(GoldenImage, DefaultSceneFrame0) {
   const auto result = crowd::test::compare_images(golden, image, tolerance, &diff);
   const bool ok = result.passes(tolerance, std::uint64_t{image.width} * image.height);
   if (!ok) {
-    crowd::engine::write_png(crowd::test::test_output("default_frame0.actual.png"), image.width, image.height,
+    crowd::engine::write_png(crowd::test::test_output(stem + ".actual.png"), image.width, image.height,
                              image.pixels);
     if (result.same_size)
-      crowd::engine::write_png(crowd::test::test_output("default_frame0.diff.png"), diff.width, diff.height,
+      crowd::engine::write_png(crowd::test::test_output(stem + ".diff.png"), diff.width, diff.height,
                                diff.pixels);
   }
-  EXPECT_TRUE(ok) << "the default scene no longer matches " << golden_path << ": " << result.differing_pixels
+  EXPECT_TRUE(ok) << "scene " << golden_case.scene << " no longer matches " << golden_path << ": " << result.differing_pixels
                   << " pixels differ by more than " << tolerance.channel << "/255 (max difference "
-                  << result.max_channel_difference << "); see " << crowd::test::test_output("default_frame0.diff.png");
+                  << result.max_channel_difference << "); see " << crowd::test::test_output(stem + ".diff.png");
 }
 
-TEST(GoldenImage, ComparisonCatchesAChangedImage) {
+INSTANTIATE_TEST_SUITE_P(ShippedScenes, GoldenImage,
+                         ::testing::Values(GoldenCase{"default", 12}, GoldenCase{"paper_arms", 20},
+                                           GoldenCase{"tentacles", 20}),
+                         [](const ::testing::TestParamInfo<GoldenCase>& param) {
+                           return std::string(param.param.scene) + "_frame" + std::to_string(param.param.frame);
+                         });
+
+TEST(GoldenComparison, CatchesAChangedImage) {
   // The comparison itself must be able to fail: one 8x8 block off by 40 in a 64x64 image is 1.6%.
   crowd::engine::RgbaImage a{64, 64, std::vector<std::uint8_t>(64 * 64 * 4, 100)};
   crowd::engine::RgbaImage b = a;

@@ -267,16 +267,17 @@ TEST_F(SceneMotion, EveryBadMotionValueIsRejected) {
   }
 }
 
-// parse_playback_mode and parse_ratio_method take a `where`; the scene passes the field's dotted
-// path, so their errors lack the file, line and column every other scene error has.
-TEST_F(SceneMotion, DISABLED_BadPlaybackAndRatioNameTheFileLineAndColumn) {
+// parse_playback_mode and parse_ratio_method word the expectation; the scene adds the file, line
+// and column of the field, like every other scene error.
+TEST_F(SceneMotion, BadPlaybackAndRatioNameTheFileLineAndColumn) {
   write("wave.json", hand_wave_text());
   const fs::path playback = write("p.json", scene_with_motion(R"("curve": "wave.json", "playback": "bounce")"));
   EXPECT_THAT(scene_file_error(playback),
-              AllOf(StartsWith(playback.string() + ":2:"), HasSubstr("motion.playback: expected \"auto\"")));
+              AllOf(StartsWith(playback.string() + ":2:47: motion.playback: "),
+                    HasSubstr("expected \"auto\", \"loop\", \"ping-pong\" or \"clamp\", got \"bounce\"")));
   const fs::path ratio = write("r.json", scene_with_motion(R"("curve": "wave.json", "ratio": "median")"));
-  EXPECT_THAT(scene_file_error(ratio),
-              AllOf(StartsWith(ratio.string() + ":2:"), HasSubstr("motion.ratio: expected \"total\" or \"mean-bone\"")));
+  EXPECT_THAT(scene_file_error(ratio), AllOf(StartsWith(ratio.string() + ":2:44: motion.ratio: "),
+                                             HasSubstr("expected \"total\" or \"mean-bone\", got \"median\"")));
 }
 
 TEST(SceneMotionBuiltin, TheDefaultSceneReadsItsShippedCurve) {

@@ -136,13 +136,17 @@ IkStatus classify(float error, float tolerance, float target_distance, const Rea
 // at that pace the iterations left would not close the gap. This is how a target out of reach,
 // or held off by a limit, ends before the cap.
 inline constexpr float kStallFraction = 1e-3f;
-inline constexpr float kProgressFraction = 0.1f;
+// Passes against a limit without progress that end a solve. More than one lets a solve through
+// a pass that gets worse before it gets better (more limited chains reach), but then chaotic
+// cycles are cut at rounding-dependent points: with 2 the GPU crowd's limited humanoid arms
+// ended up to 1.2 × the chain's length from the CPU reference's, with 1 within 2.2e-4 × it.
+inline constexpr int kStuckPasses = 1;
 
 // The solve FABRIK and CCD share; they differ only in `pass`, one iteration over `positions`
 // that returns whether a limit was active at its end. An unlimited chain whose target is out of
 // reach is laid straight toward it without iterating (no jitter between frames); a straight
 // seed on the target's line is bent first; then passes run until the effector is within the
-// tolerance, the iterations run out, it stalls, or a pass makes too little progress.
+// tolerance, the iterations run out, it stalls, or a pass against a limit makes no progress.
 template <typename Pass>
 IkResult solve_iteratively(const IkChain& chain, glm::vec3 target, const IkOptions& options,
                            std::span<glm::vec3> positions, const char* solver, Pass&& pass) {
@@ -164,6 +168,7 @@ IkResult solve_iteratively(const IkChain& chain, glm::vec3 target, const IkOptio
   bend_if_straight(chain, positions, target);
   bool limited = place_outward(chain, positions, 0, chain.root_frame);
   result.error = glm::length(positions[n] - target);
+  int stuck = 0;  // consecutive passes against a limit that brought the effector no closer
   while (result.error > tolerance && result.iterations < options.max_iterations) {
     ++result.iterations;
     const glm::vec3 previous = positions[n];
@@ -171,13 +176,13 @@ IkResult solve_iteratively(const IkChain& chain, glm::vec3 target, const IkOptio
     limited = pass(positions);
     result.error = glm::length(positions[n] - target);
     if (glm::length(positions[n] - previous) < kStallFraction * tolerance) break;
-    // A pass that ends against a limit and brings the effector closer by less than
-    // kProgressFraction × tolerance ends the solve: with joint limits the passes can cycle around a target they cannot reach,
-    // or creep toward it, and where such a run is cut would otherwise depend on float rounding
-    // (the GPU crowd could not match the CPU reference). This way two solves that differ by
-    // rounding stop at most one small step apart.
-    // Without limits FABRIK and CCD only get closer, so there the cap and the stall rule suffice.
-    if (limited && previous_error - result.error < kProgressFraction * tolerance) break;
+    // A pass that ends against a limit and does not bring the effector closer ends the solve:
+    // with limits the passes can cycle around a target they cannot reach, and where such a
+    // cycle is cut would otherwise depend on float rounding (the GPU crowd could not match the
+    // CPU reference). Without limits FABRIK and CCD only get closer, so there the cap and the
+    // stall rule suffice.
+    stuck = limited && result.error >= previous_error ? stuck + 1 : 0;
+    if (stuck >= kStuckPasses) break;
   }
   result.status = classify(result.error, tolerance, distance, reach, limited);
   return result;

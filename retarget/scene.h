@@ -90,8 +90,7 @@ struct MotionSpec {
   RatioMethod ratio = RatioMethod::TotalLength;
   ChainSolver solver = ChainSolver::Auto;
   int iterations = 64;            // FABRIK / CCD iteration cap
-  float tolerance = 1e-5f;        // m: FABRIK's reached-distance, and a tenth of it the least
-                                  // progress per iteration (retarget/ik_chain.h)
+  float tolerance = 1e-5f;        // m: FABRIK's reached distance
   Distribution phase{0.0f, 0.0f}; // s of curve time added per character
   Distribution speed{1.0f, 1.0f}; // curve seconds per second, per character
 };

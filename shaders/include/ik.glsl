@@ -208,6 +208,8 @@ IkResultGpu solve_fabrik(vec3 target, float tolerance, uint max_iterations) {
   bend_if_straight(target);
   bool limited = place_outward(0u, kQuatIdentity);
   result.error = length(chain_p[n] - target);
+  uint stuck = 0u;
+#define CROWD_STUCK_PASSES 4
   while (result.error > tolerance && result.iterations < max_iterations) {
     ++result.iterations;
     vec3 previous = chain_p[n];
@@ -217,7 +219,8 @@ IkResultGpu solve_fabrik(vec3 target, float tolerance, uint max_iterations) {
     limited = place_outward(0u, kQuatIdentity);
     result.error = length(chain_p[n] - target);
     if (length(chain_p[n] - previous) < 1e-3 * tolerance) break;
-    if (limited && previous_error - result.error < 0.1 * tolerance) break;  // too little progress: retarget/ik_chain.h
+    stuck = limited && result.error >= previous_error ? stuck + 1u : 0u;  // retarget/ik_chain.h
+    if (stuck >= 1u) break;  // kStuckPasses
   }
   result.status = ik_classify(result.error, tolerance, distance, limited);
   return result;

@@ -37,13 +37,16 @@ TEST_P(CrowdRendererUpload, JointPositionsMatchCpuForwardKinematics) {
     crowd::engine::CrowdRenderer renderer(*context, scene, characters, {64, 64});
     renderer.render_frame(0);
     const auto gpu = renderer.read_joint_positions();
-    const auto rest = scene.characters.kinds.at(0).skeleton.rest_positions();
-    ASSERT_EQ(gpu.size(), characters.size() * rest.size());
+    const auto& skeleton = scene.characters.kinds.at(0).skeleton;
+    const std::size_t joints = skeleton.joints.size();
+    ASSERT_EQ(gpu.size(), characters.size() * joints);
     for (std::size_t c = 0; c < characters.size(); ++c) {
       const Character& ch = characters[c];
-      for (std::size_t j = 0; j < rest.size(); ++j) {
-        const glm::vec3 expected = ch.position + rotate_y(rest[j] * ch.scale, ch.yaw);
-        const glm::vec3 actual = gpu[c * rest.size() + j];
+      // The default scene scales arms apart from the body (limb factors).
+      const auto rest = skeleton.rest_positions(crowd::retarget::character_proportions(scene.characters, ch));
+      for (std::size_t j = 0; j < joints; ++j) {
+        const glm::vec3 expected = ch.position + rotate_y(rest[j], ch.yaw);
+        const glm::vec3 actual = gpu[c * joints + j];
         EXPECT_NEAR(glm::length(actual - expected), 0.0f, 1e-5f) << "character " << c << " joint " << j;
       }
     }

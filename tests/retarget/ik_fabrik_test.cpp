@@ -164,7 +164,11 @@ TEST(Fabrik, AConeTurnsTheLimitedTentacleAway) {
 TEST(Fabrik, LimitedRandomChainsMeetEveryLimitAndMostlyReach) {
   const int count = 300;
   const int reached = test::check_limited_chains(solve_fabrik, 1e-3f, 64, 8, count);
-  EXPECT_GE(reached, count * 7 / 10);
+  // A solve ends at the first pass against a limit that brings the effector no closer
+  // (retarget/ik_chain.h, kStuckPasses): the price of a result that is a stable function of the
+  // input, which the GPU crowd's parity with this reference needs. Letting solves run through
+  // such passes reached 260 of these 300 chains; stopping reaches 189. Below 180 is a regression.
+  EXPECT_GE(reached, count * 6 / 10);
 }
 
 TEST(Fabrik, CommutesWithTranslatedRotatedScaledAndMirroredParents) {

@@ -167,6 +167,15 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
       g.drive_info[2 + d] = drives[static_cast<std::size_t>(d)].mirrored ? 1u : 0u;
       g.pole[d] = glm::vec4(chain.pole.value_or(glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f);
     }
+    // Does any joint hang off a driven chain's joint without being the chain's next joint? Then
+    // the compute pass must carry the solved rotations down to it (a hand's fingers).
+    for (const auto& drive : drives) {
+      const auto& chain = skeleton.chains[static_cast<std::size_t>(drive.chain)].joints;
+      for (std::size_t j = 1; j < skeleton.joints.size(); ++j) {
+        const auto at = std::find(chain.begin(), chain.end(), skeleton.joints[j].parent);
+        if (at != chain.end() && (at + 1 == chain.end() || *(at + 1) != static_cast<int>(j))) g.drive_info.z |= 2u;
+      }
+    }
     data.kinds.push_back(g);
   }
   if (data.chain_joints.empty()) data.chain_joints.push_back(0);  // no empty storage buffers

@@ -89,7 +89,7 @@ CrowdRenderer::CrowdRenderer(Context& context, const retarget::Scene& scene,
     throw retarget::InputError(std::to_string(character_count_) + " characters have more than 2^32 joints in all");
   check_crowd_fits(context_, character_count_,
                    {VkDeviceSize{character_count_} * sizeof(gpu::CharacterGpu), joints * sizeof(float),
-                    joints * sizeof(gpu::vec4), (joints - character_count_) * sizeof(gpu::CapsuleInstance),
+                    joints * sizeof(gpu::vec4), joints * sizeof(gpu::vec4), (joints - character_count_) * sizeof(gpu::CapsuleInstance),
                     drives * sizeof(gpu::DriveGpu), drives * sizeof(gpu::DriveResultGpu)});
   data_ = pack_crowd(scene, motion_, characters);
 
@@ -136,6 +136,7 @@ void CrowdRenderer::create_buffers() {
   drive_buffer_ = device_buffer(bytes_of(data_.drives), kAddressed, "crowd.drives");
   joints_world_buffer_ = device_buffer(data_.joint_count * sizeof(gpu::vec4), kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                        "crowd.joints_world");
+  joint_rotation_buffer_ = device_buffer(data_.joint_count * sizeof(gpu::vec4), kAddressed, "crowd.joint_rotations");
   drive_result_buffer_ = device_buffer(data_.drive_count * sizeof(gpu::DriveResultGpu),
                                        kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "crowd.drive_results");
   capsule_buffer_ = device_buffer(data_.bone_count * sizeof(gpu::CapsuleInstance), kAddressed, "crowd.capsules");
@@ -272,6 +273,7 @@ void CrowdRenderer::write_frame_uniforms(int frame_index) {
   u.addresses[0] = pair(character_buffer_, bone_scale_buffer_);
   u.addresses[1] = pair(drive_buffer_, joints_world_buffer_);
   u.addresses[2] = pair(drive_result_buffer_, capsule_buffer_);
+  u.addresses[3] = pair(joint_rotation_buffer_, joint_rotation_buffer_);
   frame_buffer_.write(std::as_bytes(std::span(&u, 1)));
 }
 

@@ -99,6 +99,7 @@ class CrowdRenderer {
   Buffer bone_scale_buffer_;
   Buffer drive_buffer_;
   Buffer joints_world_buffer_;
+  Buffer joint_rotation_buffer_;  // scratch of the compute pass, for kinds that need rotations
   Buffer drive_result_buffer_;
   Buffer capsule_buffer_;
   Buffer index_buffer_;

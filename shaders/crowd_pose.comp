@@ -19,12 +19,12 @@ layout(local_size_x = CROWD_POSE_GROUP_SIZE) in;
 
 shared vec4 group_stats[CROWD_POSE_GROUP_SIZE];
 
-vec3 pose_p[CROWD_MAX_JOINTS];   // character frame
-vec4 pose_q[CROWD_MAX_JOINTS];   // global rotations
-uint placed_bits[CROWD_MAX_JOINTS / 32];
-uint turned_bits[CROWD_MAX_JOINTS / 32];
-
-bool test_bit(uint bits[CROWD_MAX_JOINTS / 32], uint j) { return (bits[j >> 5] & (1u << (j & 31u))) != 0u; }
+// The pose is built in the world-joint buffer itself (character frame first, world last), not in
+// private arrays: llvmpipe turns a dynamically indexed private array into a chain of selects over
+// every element, which made a 64-joint pose array cost more than the whole rest of the pass.
+// While posing, w holds flags: bit 0 the chain solve placed the joint, bit 1 it set its rotation.
+const uint kPlaced = 1u;
+const uint kTurned = 2u;
 
 vec3 rotate_y(vec3 v, float c, float s) { return vec3(c * v.x + s * v.z, v.y, -s * v.x + c * v.z); }
 
@@ -88,16 +88,16 @@ void main() {
     uint first = kind.joints.x;
     uint joint_count = kind.joints.y;
 
-    // 1. Rest pose, identity rotations.
-    for (uint j = 0u; j < CROWD_MAX_JOINTS / 32; ++j) {
-      placed_bits[j] = 0u;
-      turned_bits[j] = 0u;
-    }
+    // 1. Rest pose (character frame), identity rotations.
+    uint base = character.first_joint;
+    bool rotations = kind.drive_info.z >= 2u;  // see KindGpu: some joint hangs off a chain joint
+    Vec4Array joint_rotations = Vec4Array(frame.addresses[3].xy);
     for (uint j = 0u; j < joint_count; ++j) {
       SkeletonJoint joint = skeleton[first + j];
-      vec3 offset = joint.rest_offset * bone_scales.values[character.first_joint + j];
-      pose_p[j] = joint.parent < 0 ? offset : pose_p[uint(joint.parent)] + offset;
-      pose_q[j] = kQuatIdentity;
+      vec3 offset = joint.rest_offset * bone_scales.values[base + j];
+      vec3 p = joint.parent < 0 ? offset : joints_world.values[base + uint(joint.parent)].xyz + offset;
+      joints_world.values[base + j] = vec4(p, 0.0);
+      if (rotations) joint_rotations.values[base + j] = kQuatIdentity;
     }
 
     // 2. The driven chains.
@@ -106,17 +106,17 @@ void main() {
       uint chain_first = d == 0u ? kind.chains.x : kind.chains.z;
       chain_bones = d == 0u ? kind.chains.y : kind.chains.w;
       uint solver = d == 0u ? kind.drive_info.x : kind.drive_info.y;
-      uint mirrored = d == 0u ? kind.drive_info.z : kind.drive_info.w;
+      uint mirrored = ((d == 0u ? kind.drive_info.z : kind.drive_info.w) & 1u);
       DriveGpu drive = drive_array.drives[character.first_drive + d];
 
       chain_has_limits = false;
       for (uint i = 0u; i <= chain_bones; ++i) {
         uint j = chain_joints[chain_first + i];
-        chain_p[i] = pose_p[j];
+        chain_p[i] = joints_world.values[base + j].xyz;
         if (i == chain_bones) break;
         uint next = chain_joints[chain_first + i + 1u];
         SkeletonJoint child = skeleton[first + next];
-        chain_length[i] = length(child.rest_offset * bone_scales.values[character.first_joint + next]);
+        chain_length[i] = length(child.rest_offset * bone_scales.values[base + next]);
         chain_rest[i] = safe_normalize(child.rest_offset, vec3(0.0, 1.0, 0.0));
         chain_limit[i] = joint_limit(first + j);
         chain_has_limits = chain_has_limits || chain_limit[i].kind != CROWD_LIMIT_NONE;
@@ -131,14 +131,13 @@ void main() {
 
       IkResultGpu ik = solver == 0u ? solve_two_bone(target, kind.pole[d].xyz)
                                     : solve_fabrik(target, motion.ik.x, uint(motion.ik.y));
-      chain_rotations();
+      if (rotations) chain_rotations();
       for (uint i = 0u; i <= chain_bones; ++i) {
         uint j = chain_joints[chain_first + i];
-        pose_q[j] = chain_global[i];
-        turned_bits[j >> 5] |= 1u << (j & 31u);
-        if (i == 0u) continue;
-        pose_p[j] = chain_p[i];
-        placed_bits[j >> 5] |= 1u << (j & 31u);
+        if (rotations) joint_rotations.values[base + j] = chain_global[i];
+        uint flags = kTurned | (i == 0u ? 0u : kPlaced);
+        vec4 current = joints_world.values[base + j];
+        joints_world.values[base + j] = vec4(i == 0u ? current.xyz : chain_p[i], float(uint(current.w) | flags));
       }
 
       float cy = cos(character.yaw), sy = sin(character.yaw);
@@ -154,21 +153,26 @@ void main() {
       my_stats.y = max(my_stats.y, ik.error);
     }
 
-    // 3. Forward kinematics around the solved chains, then to world space.
+    // 3. Forward kinematics around the solved chains (only where a joint hangs off a chain
+    // joint: elsewhere the rest pass already placed every joint the chains did not), then to
+    // world space.
     float cy = cos(character.yaw);
     float sy = sin(character.yaw);
-    for (uint j = 0u; j < joint_count; ++j) {
+    for (uint j = 0u; j < joint_count && rotations; ++j) {
       SkeletonJoint joint = skeleton[first + j];
       if (joint.parent < 0) continue;
-      uint p = uint(joint.parent);
-      if (!test_bit(placed_bits, j))
-        pose_p[j] = pose_p[p] + quat_rotate(pose_q[p], joint.rest_offset * bone_scales.values[character.first_joint + j]);
-      if (!test_bit(turned_bits, j)) pose_q[j] = pose_q[p];
+      uint p = base + uint(joint.parent);
+      vec4 current = joints_world.values[base + j];
+      uint flags = uint(current.w);
+      vec4 parent_rotation = joint_rotations.values[p];
+      if ((flags & kPlaced) == 0u)
+        joints_world.values[base + j] = vec4(
+            joints_world.values[p].xyz + quat_rotate(parent_rotation, joint.rest_offset * bone_scales.values[base + j]),
+            current.w);
+      if ((flags & kTurned) == 0u) joint_rotations.values[base + j] = parent_rotation;
     }
-    for (uint j = 0u; j < joint_count; ++j) {
-      pose_p[j] = character.position + rotate_y(pose_p[j], cy, sy);
-      joints_world.values[character.first_joint + j] = vec4(pose_p[j], 1.0);
-    }
+    for (uint j = 0u; j < joint_count; ++j)
+      joints_world.values[base + j] = vec4(character.position + rotate_y(joints_world.values[base + j].xyz, cy, sy), 1.0);
 
     // 4. Culling, level of detail, capsules.
     vec3 center = character.position + rotate_y(character.bounds_center, cy, sy);
@@ -177,10 +181,10 @@ void main() {
       float distance = max(length(center - frame.camera_position.xyz), 1e-3);
       bool coarse = radius / distance * frame.camera_position.w < frame.time.y;
       uint bones = coarse ? kind.joints.w : joint_count - 1u;
-      uint base = atomicAdd(draw_args.capsule_count, bones);
+      uint first_capsule = atomicAdd(draw_args.capsule_count, bones);
       atomicAdd(draw_args.visible_characters, 1u);
       if (coarse) atomicAdd(draw_args.coarse_characters, 1u);
-      atomicMax(draw_args.instance_count, (base + bones + frame.counts.w - 1u) / frame.counts.w);
+      atomicMax(draw_args.instance_count, (first_capsule + bones + frame.counts.w - 1u) / frame.counts.w);
 
       uint tint = packUnorm4x8(vec4(character.tint, 1.0));
       uint joint_tint = packUnorm4x8(vec4(joint_shade(character.tint), 1.0));
@@ -189,19 +193,19 @@ void main() {
         SkeletonJoint joint = skeleton[first + j];
         if (coarse && joint.lod_bone == 0u) continue;
         uint parent = uint(coarse ? joint.coarse_parent : joint.parent);
-        float bone_scale = bone_scales.values[character.first_joint + j];
+        float bone_scale = bone_scales.values[base + j];
         CapsuleInstance bone;
-        bone.a = pose_p[parent];
-        bone.b = pose_p[j];
+        bone.a = joints_world.values[base + parent].xyz;
+        bone.b = joints_world.values[base + j].xyz;
         bone.radius = joint.radius * bone_scale;
         bone.color_rgba8 = joint.color_rgba8 != 0u ? joint.color_rgba8 : tint;
         bone.sphere_a = joint.draws_parent_sphere != 0u
-                            ? skeleton[first + parent].sphere_radius * bone_scales.values[character.first_joint + parent]
+                            ? skeleton[first + parent].sphere_radius * bone_scales.values[base + parent]
                             : 0.0;
         bone.sphere_b = joint.sphere_radius * bone_scale;
         bone.joint_color_rgba8 = joint.color_rgba8 != 0u ? joint.color_rgba8 : joint_tint;
         bone.pad0 = 0u;
-        capsule_array.capsules[base + written] = bone;
+        capsule_array.capsules[first_capsule + written] = bone;
         ++written;
       }
     }

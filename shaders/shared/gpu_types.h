@@ -60,8 +60,8 @@ struct FrameUniforms {
                                       // radius below which a character draws its LOD bones only)
   CROWD_ALIGN16 uvec4 counts;         // x characters, y motion on (0/1), z unused, w bones per draw instance
   // 64-bit device addresses as (low, high) pairs: [0] characters, bone scales; [1] drives,
-  // world joints; [2] drive results, capsules.
-  CROWD_ALIGN16 uvec4 addresses[3];
+  // world joints; [2] drive results, capsules; [3] joint rotations, unused.
+  CROWD_ALIGN16 uvec4 addresses[4];
 };
 
 // A motion surface (retarget/motion_surface.h) as the GPU reads it.
@@ -106,7 +106,9 @@ struct KindGpu {
   CROWD_ALIGN16 uvec4 joints;     // x first joint in the skeleton table, y joint count, z drive
                                   // count, w bones drawn at the coarse level of detail
   CROWD_ALIGN16 uvec4 chains;     // per drive: x, z first entry in the chain-joint table; y, w bones
-  CROWD_ALIGN16 uvec4 drive_info; // x, y solver per drive (0 two-bone, 1 FABRIK); z, w mirrored (0/1)
+  CROWD_ALIGN16 uvec4 drive_info; // x, y solver per drive (0 two-bone, 1 FABRIK); z, w bit 0 the
+                                  // drive is mirrored; z bit 1: a joint hangs off a chain joint
+                                  // without being in the chain, so the pass must track rotations
   CROWD_ALIGN16 vec4 pole[2];     // per drive: the chain's pole (character frame), w unused
 };
 

@@ -6,6 +6,8 @@
 // input (every character's phase shifted) must break that agreement, so the comparison can fail.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -168,6 +170,28 @@ TEST(CrowdParity, AMixOfKindsInOneDispatch) {
   expect_parity(scene_from(R"({"count": 1200, "kinds": [
       {"skeleton": "humanoid", "chain": "left_arm", "mirror_chain": "right_arm", "weight": 2},
       {"skeleton": "arm2"}, {"skeleton": "tentacle", "links": {"min": 3, "max": 9}}]})"));
+}
+
+TEST(CrowdParity, JointsHangingOffASolvedChainFollowItsRotations) {
+  // An arm with a finger on the hand and a spur on the elbow, neither in the chain: the compute
+  // pass must carry the solved rotations down to them as the CPU reference does.
+  const auto folder = crowd::test::test_output("parity_hanging_joints");
+  std::filesystem::create_directories(folder);
+  std::filesystem::copy_file(std::filesystem::path(CROWD_SOURCE_DIR) / "scenes/curves/hand_wave.json",
+                             folder / "curve.json", std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(folder / "arm.json") << R"({"name": "fingered_arm", "joints": [
+      {"name": "shoulder", "parent": null, "offset": [0, 1.4, 0], "radius": 0.05},
+      {"name": "elbow", "parent": "shoulder", "offset": [0.3, 0, 0], "radius": 0.045},
+      {"name": "effector", "parent": "elbow", "offset": [0.25, 0, 0], "radius": 0.035},
+      {"name": "finger", "parent": "effector", "offset": [0.08, 0.01, 0.02], "radius": 0.01},
+      {"name": "fingertip", "parent": "finger", "offset": [0.05, 0, 0], "radius": 0.008},
+      {"name": "spur", "parent": "elbow", "offset": [0, 0.06, -0.03], "radius": 0.02}],
+    "chains": [{"name": "arm", "joints": ["shoulder", "elbow", "effector"], "pole": [0, -1, 0]}]})";
+  std::ofstream(folder / "scene.json") << R"({"seed": 5, "characters": {"count": 1000, "skeleton": "arm.json",
+      "scale": {"min": 0.5, "max": 1.5}, "facing_jitter_deg": 180},
+    "motion": {"curve": "curve.json", "phase_s": {"min": 0, "max": 2}}})";
+  const Scene scene = crowd::retarget::load_scene(folder / "scene.json");
+  expect_parity(scene);
 }
 
 TEST(CrowdParity, AWrongShaderInputIsCaught) {

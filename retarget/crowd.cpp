@@ -7,6 +7,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "retarget/float_text.h"
 #include "retarget/input_error.h"
 #include "retarget/random.h"
 
@@ -75,8 +76,8 @@ std::vector<glm::vec3> random_positions(const LayoutSpec& layout, std::size_t co
   }
   if (positions.size() < count)
     throw InputError("characters.layout: only " + std::to_string(positions.size()) + " of " + std::to_string(count) +
-                     " characters fit in the " + std::to_string(layout.width) + " × " + std::to_string(layout.depth) +
-                     " m rectangle with min_spacing " + std::to_string(layout.min_spacing) +
+                     " characters fit in the " + float_text(layout.width) + " × " + float_text(layout.depth) +
+                     " m rectangle with min_spacing " + float_text(layout.min_spacing) +
                      " m; enlarge \"size\" or lower \"min_spacing\"");
   return positions;
 }

@@ -1,6 +1,8 @@
 // The "motion" and "overlays" sections of a scene (format: scenes/README.md): the ONE stored
 // curve, how it is played and mapped, and what is drawn over the crowd.
 #include <cmath>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "retarget/grid_mapping.h"
@@ -78,14 +80,14 @@ MotionSpec read_motion(const JsonField& field, const fs::path& scene_path) {
     try {
       motion.playback = parse_playback_mode(playback->as_string(), "value");
     } catch (const InputError& e) {
-      playback->fail(e.what());
+      playback->fail(std::string(e.what()).substr(std::string_view("value: ").size()));
     }
   }
   if (const auto ratio = field.member("ratio")) {
     try {
       motion.ratio = parse_ratio_method(ratio->as_string(), "value");
     } catch (const InputError& e) {
-      ratio->fail(e.what());
+      ratio->fail(std::string(e.what()).substr(std::string_view("value: ").size()));
     }
   }
   if (const auto solver = field.member("solver")) motion.solver = read_solver(*solver);

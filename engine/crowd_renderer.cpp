@@ -76,6 +76,15 @@ CrowdRenderer::CrowdRenderer(Context& context, const retarget::Scene& scene,
     : context_(context), scene_(scene), options_(options), motion_(scene) {
   character_count_ = static_cast<std::uint32_t>(characters.size());
   group_count_ = std::max<std::uint32_t>(1, (character_count_ + CROWD_POSE_GROUP_SIZE - 1) / CROWD_POSE_GROUP_SIZE);
+  // The statistics are reduced per subgroup: one partial per subgroup of every work group.
+  VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+  VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
+  vkGetPhysicalDeviceProperties2(context.physical_device(), &properties);
+  if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
+      !(subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT))
+    throw retarget::InputError(context.facts().name + " lacks subgroup arithmetic in compute shaders");
+  partial_count_ = group_count_ * std::max<std::uint32_t>(1, (CROWD_POSE_GROUP_SIZE + subgroup.subgroupSize - 1) /
+                                                                 std::max<std::uint32_t>(1, subgroup.subgroupSize));
   for (const auto& kind : scene.characters.kinds)
     max_bones_ = std::max(max_bones_, static_cast<std::uint32_t>(kind.skeleton.joints.size() - 1));
   // Sizes first, from the counts alone: a crowd too large for the device must fail before
@@ -145,7 +154,7 @@ void CrowdRenderer::create_buffers() {
   draw_args_buffer_ = device_buffer(sizeof(gpu::DrawArgs),
                                     kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                     "crowd.draw_args");
-  stats_buffer_ = device_buffer(VkDeviceSize{group_count_} * sizeof(gpu::StatsPartial),
+  stats_buffer_ = device_buffer(VkDeviceSize{partial_count_} * sizeof(gpu::StatsPartial),
                                 kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "crowd.stats");
   draw_args_readback_ = Buffer(context_, sizeof(gpu::DrawArgs), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback,
                                "crowd.draw_args.readback");
@@ -371,10 +380,10 @@ FrameResult CrowdRenderer::render_frame(int frame_index) {
   result.visible_characters = args.visible_characters;
   result.coarse_characters = args.coarse_characters;
   result.capsules_drawn = args.capsule_count;
-  // The work groups' partial sums, added in group order: the same numbers every run.
+  // The subgroups' partial sums, added in index order: the same numbers every run.
   const auto* partials = reinterpret_cast<const gpu::StatsPartial*>(stats_readback_.mapped());
   double error_sum = 0.0, clamped = 0.0, drives = 0.0;
-  for (std::uint32_t g = 0; g < group_count_; ++g) {
+  for (std::uint32_t g = 0; g < partial_count_; ++g) {
     error_sum += partials[g].values.x;
     result.max_error = std::max(result.max_error, static_cast<double>(partials[g].values.y));
     clamped += partials[g].values.z;

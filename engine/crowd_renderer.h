@@ -85,6 +85,7 @@ class CrowdRenderer {
   CrowdGpuData data_;
   std::uint32_t character_count_ = 0;
   std::uint32_t group_count_ = 0;
+  std::uint32_t partial_count_ = 0;  // statistics partials: one per subgroup
   std::uint32_t max_bones_ = 0;
   gpu::FrameUniforms uniforms_{};
 

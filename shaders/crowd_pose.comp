@@ -7,8 +7,12 @@
 //      chain (two-bone or FABRIK with limits), and record target and error;
 //   3. forward kinematics around the solved chains, to world space;
 //   4. frustum culling, level of detail, capsule instances and indirect draw arguments;
-//   5. the work group's effector-error statistics, reduced in a fixed order.
+//   5. the effector-error statistics, reduced per subgroup (no barrier: on lavapipe a barrier
+//      turns every invocation into a coroutine with its own stack, which cost more than the
+//      rest of the pass), one partial per subgroup, summed by the host in a fixed order.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_basic : require
 #define CROWD_NEED_CROWD
 #define CROWD_WRITE_DRAW_ARGS
 #include "include/crowd_bindings.glsl"
@@ -16,8 +20,6 @@
 #include "include/motion.glsl"
 
 layout(local_size_x = CROWD_POSE_GROUP_SIZE) in;
-
-shared vec4 group_stats[CROWD_POSE_GROUP_SIZE];
 
 // The pose is built in the world-joint buffer itself (character frame first, world last), not in
 // private arrays: llvmpipe turns a dynamically indexed private array into a chain of selects over
@@ -211,17 +213,9 @@ void main() {
     }
   }
 
-  // 5. Statistics: a fixed reduction tree, so the sums do not depend on scheduling.
-  uint lane = gl_LocalInvocationID.x;
-  group_stats[lane] = my_stats;
-  barrier();
-  for (uint stride = CROWD_POSE_GROUP_SIZE / 2; stride > 0u; stride >>= 1) {
-    if (lane < stride) {
-      vec4 other = group_stats[lane + stride];
-      vec4 mine = group_stats[lane];
-      group_stats[lane] = vec4(mine.x + other.x, max(mine.y, other.y), mine.z + other.z, mine.w + other.w);
-    }
-    barrier();
-  }
-  if (lane == 0u) stats[gl_WorkGroupID.x].values = group_stats[0];
+  // 5. Statistics.
+  vec4 sums = subgroupAdd(my_stats);
+  float largest = subgroupMax(my_stats.y);
+  if (subgroupElect())
+    stats[gl_WorkGroupID.x * gl_NumSubgroups + gl_SubgroupID].values = vec4(sums.x, largest, sums.z, sums.w);
 }

@@ -146,8 +146,8 @@ struct DriveResultGpu {
   uint pad0;
 };
 
-// Per work group of crowd_pose.comp, reduced in a fixed order: x Σ effector error (m), y max
-// error, z clamped drives, w drives.
+// Per subgroup of crowd_pose.comp (work group × subgroups per group + subgroup), summed by the
+// host in index order: x Σ effector error (m), y max error, z clamped drives, w drives.
 struct StatsPartial {
   CROWD_ALIGN16 vec4 values;
 };

@@ -231,6 +231,17 @@ PY
     expect_in stderr "--video x.mp4"; expect_in stderr "ffmpeg"; expect_only nobin
     expect_status "$(PATH="$PWD/nobin" run render --video "$PWD/elsewhere.mp4" -o out --size 64x64 --frames 0)" 2
     expect_in stderr "ffmpeg"; expect_only nobin ;;
+  video_with_ffmpeg)
+    # ffmpeg is optional (not in tools/packages.txt): without it this case has nothing to check.
+    if ! command -v ffmpeg > /dev/null || ! command -v ffprobe > /dev/null; then
+      echo "SKIP ($case_name): ffmpeg is not installed"; exit 0
+    fi
+    expect_status "$(run render --video crowd.mp4 -o out --size 160x90 --frames 0-5)" 0
+    expect_in stdout "video:"
+    [[ "$(ffprobe -v error -select_streams v:0 -show_entries stream=codec_name,width,height,nb_frames -of csv=p=0 out/crowd.mp4)" == "h264,160,90,6" ]] \
+      || fail "out/crowd.mp4 should be 6 frames of 160x90 H.264"
+    ls -a out | grep -q '^\.partial' && fail "a temporary video file was left behind"
+    true ;;
   curve_vectorize)
     if [[ ! -f "$chromosome" ]]; then echo "SKIP ($case_name): $chromosome is absent (shared data)"; exit 0; fi
     expect_status "$(run curve vectorize "$chromosome" --method teh-chin --json)" 0

@@ -453,7 +453,8 @@ TEST_F(SceneFileTest, SkeletonFileIsResolvedAgainstTheSceneFolder) {
     {"name": "top", "parent": "root", "offset": [0, 0.5, 0]}]})");
   const fs::path scene =
       write("scenes/s.json", R"({"characters": {"count": 2, "skeleton": "../rigs/stick.json"}})");
-  const Skeleton& skeleton = load_scene(scene).characters.kinds.at(0).skeleton;
+  const Scene loaded = load_scene(scene);  // kept: at() returns into it
+  const Skeleton& skeleton = loaded.characters.kinds.at(0).skeleton;
   EXPECT_EQ(skeleton.name, "stick");
   ASSERT_EQ(skeleton.joints.size(), 2u);
   EXPECT_EQ(skeleton.rest_positions()[1], glm::vec3(0, 1.5f, 0));

@@ -151,6 +151,19 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
         break;
       }
     g.joints = glm::uvec4(first, skeleton.joints.size(), drives.size(), coarse_bones);
+    // The distant level's one capsule: from the lowest to the highest point of the rest pose,
+    // as wide as the widest bone.
+    {
+      const auto rest = skeleton.rest_positions();
+      float bottom = 1e30f, top = -1e30f, widest = 0.0f;
+      for (std::size_t j = 0; j < rest.size(); ++j) {
+        const float r = std::max(skeleton.joints[j].radius, skeleton.joint_sphere_radius(static_cast<int>(j)));
+        bottom = std::min(bottom, rest[j].y - r);
+        top = std::max(top, rest[j].y + r);
+        widest = std::max(widest, r);
+      }
+      g.silhouette = glm::vec4(std::max(bottom, 0.0f), top, widest, 0.0f);
+    }
     for (int d = 0; d < static_cast<int>(drives.size()); ++d) {
       const auto& chain = skeleton.chains[static_cast<std::size_t>(drives[static_cast<std::size_t>(d)].chain)];
       const std::size_t bones = chain.joints.size() - 1;

@@ -271,7 +271,8 @@ void CrowdRenderer::write_frame_uniforms(int frame_index) {
   u.ground_color = glm::vec4(ground.color, ground.size);
   u.grid_color = glm::vec4(ground.grid_color, ground.grid_spacing);
   u.background = glm::vec4(scene_.render.background, 0.0f);
-  u.time = glm::vec4(retarget::frame_seconds(scene_.render, frame_index), scene_.render.lod_pixels, 0.0f, 0.0f);
+  u.time = glm::vec4(retarget::frame_seconds(scene_.render, frame_index), scene_.render.lod_pixels,
+                     scene_.render.lod_distant_pixels, 0.0f);
   u.counts = glm::uvec4(character_count_, scene_.motion.enabled ? 1u : 0u, 0u, kCapsulesPerInstance);
   const auto split = [](VkDeviceAddress a) {
     return glm::uvec2(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(a >> 32));
@@ -379,6 +380,7 @@ FrameResult CrowdRenderer::render_frame(int frame_index) {
   result.render_ms = timestamps_->milliseconds(kComputeEnd, kRenderEnd);
   result.visible_characters = args.visible_characters;
   result.coarse_characters = args.coarse_characters;
+  result.distant_characters = args.distant_characters;
   result.capsules_drawn = args.capsule_count;
   // The subgroups' partial sums, added in index order: the same numbers every run.
   const auto* partials = reinterpret_cast<const gpu::StatsPartial*>(stats_readback_.mapped());

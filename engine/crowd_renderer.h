@@ -39,6 +39,7 @@ struct FrameResult {
   double render_ms = 0.0;   // GPU time of the draw pass
   std::uint32_t visible_characters = 0;
   std::uint32_t coarse_characters = 0;  // of those, drawn at the coarse level of detail
+  std::uint32_t distant_characters = 0; // of those, drawn as one capsule (the distant level)
   std::uint32_t capsules_drawn = 0;
   std::uint64_t drives = 0;             // chains solved this frame
   double mean_error = 0.0;              // effector to target (m), over every solved chain

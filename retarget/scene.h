@@ -142,6 +142,7 @@ struct RenderSpec {
   float fps = 30.0f;
   float lod_pixels = 12.0f; // characters whose culling sphere projects to a radius below this
                             // (pixels) draw the coarse level of detail; 0: always full detail
+  float lod_distant_pixels = 4.0f; // below this, one capsule per character; 0: never
   glm::vec3 background{0.62f, 0.72f, 0.85f}; // linear RGB
 };
 

@@ -181,17 +181,34 @@ void main() {
     float radius = character.bounds_radius;
     if (sphere_visible(center, radius)) {
       float distance = max(length(center - frame.camera_position.xyz), 1e-3);
-      bool coarse = radius / distance * frame.camera_position.w < frame.time.y;
-      uint bones = coarse ? kind.joints.w : joint_count - 1u;
+      float pixels = radius / distance * frame.camera_position.w;
+      bool coarse = pixels < frame.time.y;
+      bool distant = pixels < frame.time.z;
+      uint bones = distant ? 1u : coarse ? kind.joints.w : joint_count - 1u;
       uint first_capsule = atomicAdd(draw_args.capsule_count, bones);
       atomicAdd(draw_args.visible_characters, 1u);
-      if (coarse) atomicAdd(draw_args.coarse_characters, 1u);
+      if (coarse && !distant) atomicAdd(draw_args.coarse_characters, 1u);
+      if (distant) atomicAdd(draw_args.distant_characters, 1u);
       atomicMax(draw_args.instance_count, (first_capsule + bones + frame.counts.w - 1u) / frame.counts.w);
 
       uint tint = packUnorm4x8(vec4(character.tint, 1.0));
       uint joint_tint = packUnorm4x8(vec4(joint_shade(character.tint), 1.0));
       uint written = 0u;
-      for (uint j = 1u; j < joint_count; ++j) {
+      if (distant) {
+        // A few pixels tall: one upright capsule in the character's colour says "someone here".
+        float s = bone_scales.values[base];
+        CapsuleInstance body;
+        body.radius = kind.silhouette.z * s;
+        body.a = character.position + vec3(0.0, kind.silhouette.x * s + body.radius, 0.0);
+        body.b = character.position + vec3(0.0, max(kind.silhouette.y * s - body.radius, kind.silhouette.x * s + body.radius), 0.0);
+        body.color_rgba8 = tint;
+        body.sphere_a = 0.0;
+        body.sphere_b = 0.0;
+        body.joint_color_rgba8 = tint;
+        body.pad0 = 0u;
+        capsule_array.capsules[first_capsule] = body;
+      }
+      for (uint j = 1u; j < joint_count && !distant; ++j) {
         SkeletonJoint joint = skeleton[first + j];
         if (coarse && joint.lod_bone == 0u) continue;
         uint parent = uint(coarse ? joint.coarse_parent : joint.parent);

@@ -160,6 +160,7 @@ nlohmann::json stats_json(const retarget::Scene& scene, const engine::Context& c
                       {"gpu_render_ms", r.gpu.render_ms},
                       {"characters_drawn", r.gpu.visible_characters},
                       {"characters_coarse", r.gpu.coarse_characters},
+                      {"characters_distant", r.gpu.distant_characters},
                       {"capsules_drawn", r.gpu.capsules_drawn},
                       {"chains_solved", r.gpu.drives},
                       {"mean_effector_error_m", r.gpu.mean_error},

@@ -56,8 +56,9 @@ struct FrameUniforms {
   CROWD_ALIGN16 vec4 ground_color;    // linear RGB of the ground plane, w = ground half-size (m)
   CROWD_ALIGN16 vec4 grid_color;      // linear RGB of the grid lines, w = grid spacing (m)
   CROWD_ALIGN16 vec4 background;      // linear RGB the ground fades into at its edge, w unused
-  CROWD_ALIGN16 vec4 time;            // x: scene time (s); y: LOD threshold (pixels of bounding
-                                      // radius below which a character draws its LOD bones only)
+  CROWD_ALIGN16 vec4 time;            // x: scene time (s); y, z: level-of-detail thresholds (pixels
+                                      // of projected bounding radius) below which a character is
+                                      // drawn coarse (its LOD bones), distant (one capsule)
   CROWD_ALIGN16 uvec4 counts;         // x characters, y motion on (0/1), z unused, w bones per draw instance
   // 64-bit device addresses as (low, high) pairs: [0] characters, bone scales; [1] drives,
   // world joints; [2] drive results, capsules; [3] joint rotations, unused.
@@ -110,6 +111,8 @@ struct KindGpu {
                                   // drive is mirrored; z bit 1: a joint hangs off a chain joint
                                   // without being in the chain, so the pass must track rotations
   CROWD_ALIGN16 vec4 pole[2];     // per drive: the chain's pole (character frame), w unused
+  CROWD_ALIGN16 vec4 silhouette;  // the distant level of detail, one capsule at scale 1: x bottom
+                                  // and y top of its axis above the root (m), z radius, w unused
 };
 
 // One character: where it stands, how it looks, where its data lives.
@@ -176,6 +179,10 @@ struct DrawArgs {
   uint visible_characters; // characters that passed the frustum test
   uint capsule_count;      // bones written this frame
   uint coarse_characters;  // visible characters drawn at the coarse level of detail
+  uint distant_characters; // visible characters drawn as one capsule (the distant level)
+  uint pad0;
+  uint pad1;
+  uint pad2;
 };
 
 #ifdef __cplusplus

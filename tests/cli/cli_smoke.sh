@@ -47,11 +47,12 @@ assert s["capsules_max"] == 300 * 20, s["capsules_max"]  # 21 joints: 20 bones a
 frames = s["frames"]
 assert [f["frame"] for f in frames] == [0, 1, 2, 3, 4], frames
 keys = {"frame", "wall_ms", "gpu_compute_ms", "gpu_render_ms", "characters_drawn", "characters_coarse",
-        "capsules_drawn", "chains_solved", "mean_effector_error_m", "max_effector_error_m", "clamped_fraction"}
+        "characters_distant", "capsules_drawn", "chains_solved", "mean_effector_error_m", "max_effector_error_m", "clamped_fraction"}
 for f in frames:
     assert set(f) == keys, sorted(set(f) ^ keys)
     assert all(isinstance(f[k], (int, float)) and math.isfinite(f[k]) and f[k] >= 0 for k in keys), f
-    assert 0 < f["characters_drawn"] <= 300 and f["characters_coarse"] <= f["characters_drawn"], f
+    assert 0 < f["characters_drawn"] <= 300, f
+    assert f["characters_coarse"] + f["characters_distant"] <= f["characters_drawn"], f
     assert 0 < f["capsules_drawn"] <= s["capsules_max"], f
     assert f["chains_solved"] == 600, f  # left arm and its mirror, every character
     assert f["mean_effector_error_m"] <= f["max_effector_error_m"] < 0.05, f

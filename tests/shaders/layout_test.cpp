@@ -65,7 +65,7 @@ TEST(SharedLayout, SkeletonJoint) {
 
 TEST(SharedLayout, KindGpu) {
   expect_layout("KindGpu", sizeof(crowd::gpu::KindGpu),
-                {CROWD_MEMBER(KindGpu, joints), CROWD_MEMBER(KindGpu, chains), CROWD_MEMBER(KindGpu, drive_info), CROWD_MEMBER(KindGpu, pole)});
+                {CROWD_MEMBER(KindGpu, joints), CROWD_MEMBER(KindGpu, chains), CROWD_MEMBER(KindGpu, drive_info), CROWD_MEMBER(KindGpu, pole), CROWD_MEMBER(KindGpu, silhouette)});
 }
 
 TEST(SharedLayout, CharacterGpu) {
@@ -101,7 +101,9 @@ TEST(SharedLayout, DrawArgs) {
                 {CROWD_MEMBER(DrawArgs, index_count), CROWD_MEMBER(DrawArgs, instance_count),
                  CROWD_MEMBER(DrawArgs, first_index), CROWD_MEMBER(DrawArgs, vertex_offset),
                  CROWD_MEMBER(DrawArgs, first_instance), CROWD_MEMBER(DrawArgs, visible_characters),
-                 CROWD_MEMBER(DrawArgs, capsule_count), CROWD_MEMBER(DrawArgs, coarse_characters)});
+                 CROWD_MEMBER(DrawArgs, capsule_count), CROWD_MEMBER(DrawArgs, coarse_characters),
+                 CROWD_MEMBER(DrawArgs, distant_characters), CROWD_MEMBER(DrawArgs, pad0), CROWD_MEMBER(DrawArgs, pad1),
+                 CROWD_MEMBER(DrawArgs, pad2)});
   // The indirect command must be a prefix that Vulkan reads as VkDrawIndexedIndirectCommand.
   EXPECT_EQ(offsetof(crowd::gpu::DrawArgs, first_instance), offsetof(VkDrawIndexedIndirectCommand, firstInstance));
 }

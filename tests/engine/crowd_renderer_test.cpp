@@ -84,10 +84,11 @@ TEST(CrowdRenderer, CullingCountsOnlyCharactersInView) {
         EXPECT_LT(expected, characters.size()) << "the narrow view should cull some characters";
       }
       EXPECT_EQ(frame.visible_characters, expected);
-      const std::uint32_t full = frame.visible_characters - frame.coarse_characters;
+      // Full detail draws every bone, coarse its LOD bones, distant one capsule.
+      const std::uint32_t full = frame.visible_characters - frame.coarse_characters - frame.distant_characters;
       const std::uint32_t coarse_bones = renderer.data().kinds[0].joints.w;
-      EXPECT_EQ(frame.capsules_drawn,
-                full * renderer.max_capsules_per_character() + frame.coarse_characters * coarse_bones);
+      EXPECT_EQ(frame.capsules_drawn, full * renderer.max_capsules_per_character() +
+                                          frame.coarse_characters * coarse_bones + frame.distant_characters);
     }
     scene.camera.target = scene.camera.position + glm::vec3(0.0f, 10.0f, 0.01f);  // looking at the sky
     crowd::engine::CrowdRenderer renderer(*context, scene, characters, {128, 72});

@@ -99,6 +99,38 @@ TEST(CrowdRenderer, CullingCountsOnlyCharactersInView) {
   crowd::test::expect_validation_clean(*log);
 }
 
+TEST(CrowdRenderer, LevelsOfDetailFollowTheirThresholds) {
+  auto log = std::make_shared<crowd::engine::ValidationLog>();
+  {
+    auto context = crowd::test::validated_context(log);
+    auto scene = crowd::test::default_scene_with(100);
+    const auto characters = crowd::retarget::generate_crowd(scene.characters, scene.seed, scene.motion);
+    struct Case {
+      float coarse, distant;
+    };
+    for (const Case levels : {Case{0.0f, 0.0f}, Case{1e4f, 0.0f}, Case{1e4f, 1e4f}}) {
+      scene.render.lod_pixels = levels.coarse;
+      scene.render.lod_distant_pixels = levels.distant;
+      crowd::engine::CrowdRenderer renderer(*context, scene, characters, {128, 72});
+      const auto frame = renderer.render_frame(3);
+      ASSERT_GT(frame.visible_characters, 0u);
+      const std::uint32_t coarse_bones = renderer.data().kinds[0].joints.w;
+      EXPECT_LT(coarse_bones, renderer.max_capsules_per_character());
+      if (levels.distant > 0.0f) {  // everyone is one capsule
+        EXPECT_EQ(frame.distant_characters, frame.visible_characters);
+        EXPECT_EQ(frame.capsules_drawn, frame.visible_characters);
+      } else if (levels.coarse > 0.0f) {  // everyone coarse
+        EXPECT_EQ(frame.coarse_characters, frame.visible_characters);
+        EXPECT_EQ(frame.capsules_drawn, frame.visible_characters * coarse_bones);
+      } else {  // everyone in full detail
+        EXPECT_EQ(frame.coarse_characters + frame.distant_characters, 0u);
+        EXPECT_EQ(frame.capsules_drawn, frame.visible_characters * renderer.max_capsules_per_character());
+      }
+    }
+  }
+  crowd::test::expect_validation_clean(*log);
+}
+
 TEST(CrowdRenderer, CrowdTooLargeForTheDeviceIsBadInput) {
   auto log = std::make_shared<crowd::engine::ValidationLog>();
   {

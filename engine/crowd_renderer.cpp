@@ -76,13 +76,15 @@ CrowdRenderer::CrowdRenderer(Context& context, const retarget::Scene& scene,
     : context_(context), scene_(scene), options_(options), motion_(scene) {
   character_count_ = static_cast<std::uint32_t>(characters.size());
   group_count_ = std::max<std::uint32_t>(1, (character_count_ + CROWD_POSE_GROUP_SIZE - 1) / CROWD_POSE_GROUP_SIZE);
-  // The statistics are reduced per subgroup: one partial per subgroup of every work group.
+  // The statistics are reduced per subgroup (one partial per subgroup of every work group), and
+  // each subgroup reserves its capsules with one atomic.
   VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
   VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
   vkGetPhysicalDeviceProperties2(context.physical_device(), &properties);
-  if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
-      !(subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT))
-    throw retarget::InputError(context.facts().name + " lacks subgroup arithmetic in compute shaders");
+  constexpr VkSubgroupFeatureFlags kNeeded =
+      VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_ARITHMETIC_BIT | VK_SUBGROUP_FEATURE_BALLOT_BIT;
+  if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) || (subgroup.supportedOperations & kNeeded) != kNeeded)
+    throw retarget::InputError(context.facts().name + " lacks subgroup arithmetic and ballot in compute shaders");
   partial_count_ = group_count_ * std::max<std::uint32_t>(1, (CROWD_POSE_GROUP_SIZE + subgroup.subgroupSize - 1) /
                                                                  std::max<std::uint32_t>(1, subgroup.subgroupSize));
   for (const auto& kind : scene.characters.kinds)

@@ -13,6 +13,7 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_basic : require
+#extension GL_KHR_shader_subgroup_ballot : require
 #define CROWD_NEED_CROWD
 #define CROWD_WRITE_DRAW_ARGS
 #include "include/crowd_bindings.glsl"
@@ -77,21 +78,27 @@ void main() {
   bool in_crowd = c < frame.counts.x;
   vec4 my_stats = vec4(0.0);
 
-  if (in_crowd) {
-    CharacterArray character_array = CharacterArray(frame.addresses[0].xy);
-    FloatArray bone_scales = FloatArray(frame.addresses[0].zw);
-    DriveArray drive_array = DriveArray(frame.addresses[1].xy);
-    Vec4Array joints_world = Vec4Array(frame.addresses[1].zw);
-    DriveResultArray drive_results = DriveResultArray(frame.addresses[2].xy);
-    CapsuleArray capsule_array = CapsuleArray(frame.addresses[2].zw);
+  // Set by the posing phase, read by the capsule phase (after the subgroup's counters).
+  CharacterGpu character;
+  KindGpu kind;
+  uint first = 0u, joint_count = 0u, base = 0u, bones = 0u;
+  bool visible = false, coarse = false, distant = false;
+  CharacterArray character_array = CharacterArray(frame.addresses[0].xy);
+  FloatArray bone_scales = FloatArray(frame.addresses[0].zw);
+  Vec4Array joints_world = Vec4Array(frame.addresses[1].zw);
+  CapsuleArray capsule_array = CapsuleArray(frame.addresses[2].zw);
 
-    CharacterGpu character = character_array.characters[c];
-    KindGpu kind = kinds[character.kind];
-    uint first = kind.joints.x;
-    uint joint_count = kind.joints.y;
+  if (in_crowd) {
+    DriveArray drive_array = DriveArray(frame.addresses[1].xy);
+    DriveResultArray drive_results = DriveResultArray(frame.addresses[2].xy);
+
+    character = character_array.characters[c];
+    kind = kinds[character.kind];
+    first = kind.joints.x;
+    joint_count = kind.joints.y;
 
     // 1. Rest pose (character frame), identity rotations.
-    uint base = character.first_joint;
+    base = character.first_joint;
     bool rotations = kind.drive_info.z >= 2u;  // see KindGpu: some joint hangs off a chain joint
     Vec4Array joint_rotations = Vec4Array(frame.addresses[3].xy);
     for (uint j = 0u; j < joint_count; ++j) {
@@ -179,18 +186,35 @@ void main() {
     // 4. Culling, level of detail, capsules.
     vec3 center = character.position + rotate_y(character.bounds_center, cy, sy);
     float radius = character.bounds_radius;
-    if (sphere_visible(center, radius)) {
-      float distance = max(length(center - frame.camera_position.xyz), 1e-3);
-      float pixels = radius / distance * frame.camera_position.w;
-      bool coarse = pixels < frame.time.y;
-      bool distant = pixels < frame.time.z;
-      uint bones = distant ? 1u : coarse ? kind.joints.w : joint_count - 1u;
-      uint first_capsule = atomicAdd(draw_args.capsule_count, bones);
-      atomicAdd(draw_args.visible_characters, 1u);
-      if (coarse && !distant) atomicAdd(draw_args.coarse_characters, 1u);
-      if (distant) atomicAdd(draw_args.distant_characters, 1u);
-      atomicMax(draw_args.instance_count, (first_capsule + bones + frame.counts.w - 1u) / frame.counts.w);
+    visible = sphere_visible(center, radius);
+    float distance = max(length(center - frame.camera_position.xyz), 1e-3);
+    float pixels = radius / distance * frame.camera_position.w;
+    distant = visible && pixels < frame.time.z;
+    coarse = visible && !distant && pixels < frame.time.y;
+    bones = !visible ? 0u : distant ? 1u : coarse ? kind.joints.w : joint_count - 1u;
+  }
 
+  // The subgroup reserves its capsules with one atomic instead of one per character: on
+  // lavapipe every atomic on the shared counters is a serialised, cache-bouncing operation.
+  uint offset_in_subgroup = subgroupExclusiveAdd(bones);
+  uint subgroup_bones = subgroupAdd(bones);
+  uint visible_count = subgroupAdd(visible ? 1u : 0u);
+  uint coarse_count = subgroupAdd(coarse ? 1u : 0u);
+  uint distant_count = subgroupAdd(distant ? 1u : 0u);
+  uint subgroup_first = 0u;
+  if (subgroupElect() && subgroup_bones > 0u) {
+    subgroup_first = atomicAdd(draw_args.capsule_count, subgroup_bones);
+    atomicAdd(draw_args.visible_characters, visible_count);
+    atomicAdd(draw_args.coarse_characters, coarse_count);
+    atomicAdd(draw_args.distant_characters, distant_count);
+    atomicMax(draw_args.instance_count, (subgroup_first + subgroup_bones + frame.counts.w - 1u) / frame.counts.w);
+  }
+  subgroup_first = subgroupBroadcastFirst(subgroup_first);
+
+  if (visible) {
+    {
+      uint first_capsule = subgroup_first + offset_in_subgroup;
+      float cy = cos(character.yaw), sy = sin(character.yaw);
       uint tint = packUnorm4x8(vec4(character.tint, 1.0));
       uint joint_tint = packUnorm4x8(vec4(joint_shade(character.tint), 1.0));
       uint written = 0u;

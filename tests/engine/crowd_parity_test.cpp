@@ -32,8 +32,8 @@ constexpr float kRelativeTolerance = 1e-4f;  // × the character's longest drive
 // A FABRIK chain held off its target by joint limits ends where the passes stop making progress
 // (retarget/ik_chain.h); float rounding (the GPU's trigonometry is not libm's) moves that point
 // a little. Such characters are held to this looser bound; every reached or two-bone chain, and
-// every character with no limited chain, to the one above. Measured worst: 2.2e-4.
-constexpr float kLimitedRelativeTolerance = 5e-4f;
+// every character with no limited chain, to the one above. Measured worst: 1.6e-4 (tentacles).
+constexpr float kLimitedRelativeTolerance = 3e-4f;
 const int kFrames[] = {0, 7, 23, 41};
 
 // A builtin-relative scene (the curve resolves to the shipped curves/hand_wave.json).

@@ -253,7 +253,7 @@ void CrowdRenderer::create_descriptors() {
   vkUpdateDescriptorSets(context_.device(), static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
 }
 
-void CrowdRenderer::write_frame_uniforms(int frame_index) {
+void CrowdRenderer::write_frame_uniforms(int frame_index, std::uint32_t stage) {
   const VkExtent2D extent = target_->extent();
   const auto camera = camera_matrices(scene_.camera, static_cast<float>(extent.width) / static_cast<float>(extent.height));
   const auto& light = scene_.light;
@@ -275,7 +275,7 @@ void CrowdRenderer::write_frame_uniforms(int frame_index) {
   u.background = glm::vec4(scene_.render.background, 0.0f);
   u.time = glm::vec4(retarget::frame_seconds(scene_.render, frame_index), scene_.render.lod_pixels,
                      scene_.render.lod_distant_pixels, 0.0f);
-  u.counts = glm::uvec4(character_count_, scene_.motion.enabled ? 1u : 0u, 0u, kCapsulesPerInstance);
+  u.counts = glm::uvec4(character_count_, scene_.motion.enabled ? 1u : 0u, stage, kCapsulesPerInstance);
   const auto split = [](VkDeviceAddress a) {
     return glm::uvec2(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(a >> 32));
   };
@@ -289,9 +289,7 @@ void CrowdRenderer::write_frame_uniforms(int frame_index) {
   frame_buffer_.write(std::as_bytes(std::span(&u, 1)));
 }
 
-void CrowdRenderer::record(VkCommandBuffer cmd) {
-  timestamps_->reset(cmd);
-  timestamps_->write(cmd, kFrameBegin);
+void CrowdRenderer::record_compute(VkCommandBuffer cmd) {
 
   // The previous frame read these buffers (indirect, vertex, copy); this frame rewrites them.
   memory_barrier(cmd, {VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
@@ -310,6 +308,12 @@ void CrowdRenderer::record(VkCommandBuffer cmd) {
                           nullptr);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pose_pipeline_.get());
   vkCmdDispatch(cmd, group_count_, 1, 1);
+}
+
+void CrowdRenderer::record(VkCommandBuffer cmd) {
+  timestamps_->reset(cmd);
+  timestamps_->write(cmd, kFrameBegin);
+  record_compute(cmd);
 
   if (!options_.omit_compute_to_draw_barrier)
     memory_barrier(cmd, {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
@@ -356,6 +360,18 @@ std::vector<T> CrowdRenderer::read_back(const Buffer& buffer, std::uint64_t coun
   return values;
 }
 
+std::uint64_t CrowdRenderer::device_bytes() const {
+  std::uint64_t total = 0;
+  for (const Buffer* b : {&frame_buffer_, &motion_buffer_, &skeleton_buffer_, &kind_buffer_, &chain_joint_buffer_,
+                          &curve_buffer_, &character_buffer_, &bone_scale_buffer_, &drive_buffer_, &joints_world_buffer_,
+                          &joint_rotation_buffer_, &drive_result_buffer_, &capsule_buffer_, &index_buffer_,
+                          &draw_args_buffer_, &stats_buffer_, &draw_args_readback_, &stats_readback_})
+    total += b->size();
+  const VkExtent2D extent = target_->extent();
+  total += std::uint64_t{extent.width} * extent.height * 4 * 3;  // colour, depth, host copy
+  return total;
+}
+
 std::vector<glm::vec3> CrowdRenderer::read_joint_positions() const {
   const auto joints = read_back<gpu::vec4>(joints_world_buffer_, data_.joint_count, "crowd.joints_world.readback");
   std::vector<glm::vec3> positions;
@@ -366,6 +382,24 @@ std::vector<glm::vec3> CrowdRenderer::read_joint_positions() const {
 
 std::vector<gpu::DriveResultGpu> CrowdRenderer::read_drive_results() const {
   return read_back<gpu::DriveResultGpu>(drive_result_buffer_, data_.drive_count, "crowd.drive_results.readback");
+}
+
+double CrowdRenderer::time_compute(int frame_index, std::uint32_t stage) {
+  write_frame_uniforms(frame_index, stage);
+  VkCommandBuffer cmd = recorder_->begin();
+  timestamps_->reset(cmd);
+  timestamps_->write(cmd, kFrameBegin);
+  record_compute(cmd);
+  // The next frame's transfer and compute writes must wait for this pass.
+  memory_barrier(cmd, {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
+                 {VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
+  timestamps_->write(cmd, kComputeEnd);
+  timestamps_->write(cmd, kRenderEnd);  // every query is fetched: none may stay unwritten
+  recorder_->submit(fence_->get());
+  fence_->wait_and_reset();
+  timestamps_->fetch();
+  return timestamps_->milliseconds(kFrameBegin, kComputeEnd);
 }
 
 FrameResult CrowdRenderer::render_frame(int frame_index) {

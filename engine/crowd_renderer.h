@@ -34,6 +34,14 @@ struct CrowdRendererOptions {
   bool omit_compute_to_draw_barrier = false;
 };
 
+// Where time_compute stops the compute pass (FrameUniforms::counts.z).
+enum ComputeStage : std::uint32_t {
+  kStageRestPose = 1,  // load the character, pose its rest skeleton
+  kStageMapping = 2,   // + sample the curve, grid-map it, clamp to reach
+  kStageIk = 3,        // + solve the chains
+  kStageFull = 0,      // + forward kinematics, culling, level of detail, bone instances
+};
+
 struct FrameResult {
   double compute_ms = 0.0;  // GPU time of the compute pass (timestamps)
   double render_ms = 0.0;   // GPU time of the draw pass
@@ -63,6 +71,13 @@ class CrowdRenderer {
   const CrowdGpuData& data() const { return data_; }
   const retarget::CrowdMotion& motion() const { return motion_; }
   std::uint32_t max_capsules_per_character() const { return max_bones_; }
+  // Bytes of every buffer this renderer allocated on the device (the crowd's GPU memory).
+  std::uint64_t device_bytes() const;
+
+  // The compute pass alone, stopped after `stage` (ComputeStage), for `crowd bench`'s per-pass
+  // times: submits it, waits, and returns its GPU time (ms). Draws nothing; a later
+  // render_frame is unaffected.
+  double time_compute(int frame_index, std::uint32_t stage);
 
   // World positions of every character's joints after the last frame: character c's joints
   // start at data().characters[c].first_joint. Copies through a readback buffer and waits.
@@ -74,8 +89,9 @@ class CrowdRenderer {
   void create_buffers();
   void create_pipelines();
   void create_descriptors();
-  void write_frame_uniforms(int frame_index);
+  void write_frame_uniforms(int frame_index, std::uint32_t stage = kStageFull);
   void record(VkCommandBuffer cmd);
+  void record_compute(VkCommandBuffer cmd);
   template <typename T>
   std::vector<T> read_back(const Buffer& buffer, std::uint64_t count, const char* name) const;
 

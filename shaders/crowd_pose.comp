@@ -76,13 +76,17 @@ JointLimitGpu joint_limit(uint joint) {
 void main() {
   uint c = gl_GlobalInvocationID.x;
   bool in_crowd = c < frame.counts.x;
+  // `crowd bench` times the passes by stopping after one (FrameUniforms::counts.z): 1 after the
+  // rest pose, 2 after sampling and mapping the curve, 3 after the IK; 0 runs everything.
+  uint stage_limit = frame.counts.z;
   vec4 my_stats = vec4(0.0);
 
   // Set by the posing phase, read by the capsule phase (after the subgroup's counters).
   CharacterGpu character;
   KindGpu kind;
   uint first = 0u, joint_count = 0u, base = 0u, bones = 0u;
-  bool visible = false, coarse = false, distant = false;
+  bool visible = false, coarse = false, distant = false, rotations = false;
+  Vec4Array joint_rotations = Vec4Array(frame.addresses[3].xy);
   CharacterArray character_array = CharacterArray(frame.addresses[0].xy);
   FloatArray bone_scales = FloatArray(frame.addresses[0].zw);
   Vec4Array joints_world = Vec4Array(frame.addresses[1].zw);
@@ -99,8 +103,7 @@ void main() {
 
     // 1. Rest pose (character frame), identity rotations.
     base = character.first_joint;
-    bool rotations = kind.drive_info.z >= 2u;  // see KindGpu: some joint hangs off a chain joint
-    Vec4Array joint_rotations = Vec4Array(frame.addresses[3].xy);
+    rotations = kind.drive_info.z >= 2u;  // see KindGpu: some joint hangs off a chain joint
     for (uint j = 0u; j < joint_count; ++j) {
       SkeletonJoint joint = skeleton[first + j];
       vec3 offset = joint.rest_offset * bone_scales.values[base + j];
@@ -111,7 +114,7 @@ void main() {
 
     // 2. The driven chains.
     float seconds = frame.time.x;
-    for (uint d = 0u; d < kind.joints.z && frame.counts.y != 0u; ++d) {
+    for (uint d = 0u; d < kind.joints.z && frame.counts.y != 0u && stage_limit != 1u; ++d) {
       uint chain_first = d == 0u ? kind.chains.x : kind.chains.z;
       chain_bones = d == 0u ? kind.chains.y : kind.chains.w;
       uint solver = d == 0u ? kind.drive_info.x : kind.drive_info.y;
@@ -138,8 +141,12 @@ void main() {
       bool clamped = clamp_to_reach(local_target, drive.reach.x, drive.reach.y);
       vec3 target = drive.chain_root + local_target;
 
-      IkResultGpu ik = solver == 0u ? solve_two_bone(target, kind.pole[d].xyz)
-                                    : solve_fabrik(target, motion.ik.x, uint(motion.ik.y));
+      IkResultGpu ik;
+      ik.status = 0u;
+      ik.error = 0.0;
+      ik.iterations = 0u;
+      if (stage_limit != 2u)
+        ik = solver == 0u ? solve_two_bone(target, kind.pole[d].xyz) : solve_fabrik(target, motion.ik.x, uint(motion.ik.y));
       if (rotations) chain_rotations();
       for (uint i = 0u; i <= chain_bones; ++i) {
         uint j = chain_joints[chain_first + i];
@@ -162,6 +169,9 @@ void main() {
       my_stats.y = max(my_stats.y, ik.error);
     }
 
+    if (stage_limit != 0u) in_crowd = false;  // timing a partial frame: nothing is drawn
+  }
+  if (in_crowd) {
     // 3. Forward kinematics around the solved chains (only where a joint hangs off a chain
     // joint: elsewhere the rest pass already placed every joint the chains did not), then to
     // world space.

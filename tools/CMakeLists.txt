@@ -2,6 +2,8 @@ configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/tools/version
 
 # Everything of the command line but main(), so tests can call the pieces directly.
 add_library(crowd_cli STATIC
+  bench_command.cpp
+  cpu_crowd_timer.cpp
   curve_command.cpp
   curve_figures.cpp
   curve_input.cpp

@@ -19,6 +19,7 @@ struct GpuOptions {
 };
 
 Command add_render_command(CLI::App& app);
+Command add_bench_command(CLI::App& app);
 Command add_info_command(CLI::App& app);
 Command add_curve_command(CLI::App& app);
 

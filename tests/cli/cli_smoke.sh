@@ -232,6 +232,38 @@ PY
     expect_in stderr "--video x.mp4"; expect_in stderr "ffmpeg"; expect_only nobin
     expect_status "$(PATH="$PWD/nobin" run render --video "$PWD/elsewhere.mp4" -o out --size 64x64 --frames 0)" 2
     expect_in stderr "ffmpeg"; expect_only nobin ;;
+  bench_smoke)
+    # A small sweep: two counts and two chain lengths, a few frames, under validation. No timing
+    # assertions: only that every point was measured and written.
+    expect_status "$(run bench --counts 50,200 --joints 3,6 --joints-count 64 --frames 2 --warmup 1 --size 64x64 \
+      --cpu-sample 100 --validate -o out)" 0
+    expect_in stdout "solves/s"
+    python3 - out/results.json out/results.csv <<'PY' || fail "bench results"
+import csv, json, sys
+doc = json.load(open(sys.argv[1]))
+for key in ("device", "driver", "cpu", "threads", "width", "height", "date"): assert key in doc["machine"], key
+points = doc["points"]
+assert [(p["sweep"], p["characters"]) for p in points] == [("count", 50), ("count", 200), ("joints", 64), ("joints", 64)], points
+assert [p["joints"] for p in points[2:]] == [4, 7], points
+for p in points:
+    assert p["status"] == "ok", p
+    v = p["values"]
+    for key in ("frame_wall_ms_median", "gpu_compute_ms_median", "gpu_mapping_ms", "gpu_ik_ms", "gpu_pose_instances_ms",
+                "gpu_render_ms_median", "solves_per_second", "cpu_reference_ms_1_thread", "cpu_reference_ms_all_threads",
+                "gpu_memory_mib"):
+        assert key in v and v[key] >= 0, (key, v)
+    assert v["chains"] == p["characters"] * (2 if p["sweep"] == "count" else 1), v
+rows = list(csv.DictReader(open(sys.argv[2])))
+assert len(rows) == 4 and rows[0]["sweep"] == "count" and rows[3]["joints"] == "7", rows
+PY
+    if /usr/bin/python3 -c "import matplotlib" 2> /dev/null; then
+      /usr/bin/python3 "$source/tools/plot_bench.py" out > plot.log || fail "plot_bench.py failed: $(cat plot.log)"
+      for png in frame_time cpu_vs_gpu joints; do [[ -s out/$png.png ]] || fail "out/$png.png missing"; done
+    else
+      echo "note ($case_name): python3-matplotlib is absent, plots not checked"
+    fi
+    expect_status "$(run bench --counts 10,x -o bad)" 2
+    expect_in stderr "--counts"; [[ ! -e bad ]] || fail "a refused bench left bad/ behind" ;;
   video_with_ffmpeg)
     # ffmpeg is optional (not in tools/packages.txt): without it this case has nothing to check.
     if ! command -v ffmpeg > /dev/null || ! command -v ffprobe > /dev/null; then

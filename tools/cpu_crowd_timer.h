@@ -1,0 +1,27 @@
+// The CPU reference's time for one crowd frame (retarget/crowd_motion.h: every drive of every
+// character solved and posed), on a fixed pool of threads that take chunks of characters from a
+// shared counter: what `crowd bench` compares the GPU with.
+#pragma once
+#include <span>
+#include <vector>
+
+#include "retarget/character_retarget.h"
+#include "retarget/crowd.h"
+#include "retarget/crowd_motion.h"
+
+namespace crowd::tools {
+
+class CpuCrowdTimer {
+ public:
+  // Builds every character's retargets once (not timed).
+  CpuCrowdTimer(const retarget::CrowdMotion& motion, std::span<const retarget::Character> characters);
+  // Seconds of wall time to pose every character at scene time `seconds` on `threads` threads.
+  double time_frame(float seconds, unsigned threads) const;
+
+ private:
+  const retarget::CrowdMotion& motion_;
+  std::span<const retarget::Character> characters_;
+  std::vector<std::vector<retarget::CharacterRetarget>> retargets_;
+};
+
+}  // namespace crowd::tools

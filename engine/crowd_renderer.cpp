@@ -54,8 +54,9 @@ void check_crowd_fits(const Context& context, std::uint32_t characters, std::ini
   for (std::uint32_t h = 0; h < memory.memoryHeapCount; ++h)
     if (memory.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
       largest_heap = std::max(largest_heap, memory.memoryHeaps[h].size);
-  if (total > largest_heap / 2)
-    throw too_many("they need " + std::to_string(total >> 20) + " MiB of GPU memory, more than half of its " +
+  // Up to 90% of the heap: the rest is left for the image, the driver and other programs.
+  if (total > largest_heap / 10 * 9)
+    throw too_many("they need " + std::to_string(total >> 20) + " MiB of GPU memory, more than 90% of its " +
                    std::to_string(largest_heap >> 20) + " MiB");
   const std::uint64_t groups = (std::uint64_t{characters} + CROWD_POSE_GROUP_SIZE - 1) / CROWD_POSE_GROUP_SIZE;
   if (groups > limits.maxComputeWorkGroupCount[0])
@@ -100,7 +101,7 @@ CrowdRenderer::CrowdRenderer(Context& context, const retarget::Scene& scene,
     throw retarget::InputError(std::to_string(character_count_) + " characters have more than 2^32 joints in all");
   check_crowd_fits(context_, character_count_,
                    {VkDeviceSize{character_count_} * sizeof(gpu::CharacterGpu), joints * sizeof(float),
-                    joints * sizeof(gpu::vec4), joints * sizeof(gpu::vec4), (joints - character_count_) * sizeof(gpu::CapsuleInstance),
+                    joints * sizeof(gpu::vec4), (joints - character_count_) * sizeof(gpu::CapsuleInstance),
                     drives * sizeof(gpu::DriveGpu), drives * sizeof(gpu::DriveResultGpu)});
   data_ = pack_crowd(scene, motion_, characters);
 
@@ -147,7 +148,11 @@ void CrowdRenderer::create_buffers() {
   drive_buffer_ = device_buffer(bytes_of(data_.drives), kAddressed, "crowd.drives");
   joints_world_buffer_ = device_buffer(data_.joint_count * sizeof(gpu::vec4), kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                        "crowd.joints_world");
-  joint_rotation_buffer_ = device_buffer(data_.joint_count * sizeof(gpu::vec4), kAddressed, "crowd.joint_rotations");
+  // Scratch rotations only for kinds with joints hanging off a chain (KindGpu::drive_info).
+  const bool rotations = std::any_of(data_.kinds.begin(), data_.kinds.end(),
+                                     [](const gpu::KindGpu& k) { return (k.drive_info.z & 2u) != 0u; });
+  joint_rotation_buffer_ = device_buffer(rotations ? data_.joint_count * sizeof(gpu::vec4) : 16, kAddressed,
+                                         "crowd.joint_rotations");
   drive_result_buffer_ = device_buffer(data_.drive_count * sizeof(gpu::DriveResultGpu),
                                        kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "crowd.drive_results");
   capsule_buffer_ = device_buffer(data_.bone_count * sizeof(gpu::CapsuleInstance), kAddressed, "crowd.capsules");

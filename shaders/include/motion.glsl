@@ -139,7 +139,10 @@ vec3 map_point(Surface source, vec4 source_grid, Surface target, vec4 target_gri
     o1 = vec2(a1.x + along_u * (f1.x - a1.x), v0);
   }
   float height = height_scale * signed_height(source, p);
-  return surface_point(target, o1) + height * surface_normal(target, o1);
+  if (target.kind == 0u || !(target.radius > 0.0)) return surface_point(target, o1) + height * surface_normal(target, o1);
+  // On a sphere the point and the normal share one direction: its trigonometry once, not twice.
+  vec3 direction = surface_direction(target, o1);
+  return target.center + target.radius * direction + height * direction;
 }
 
 // clamp_to_reach (retarget/reach.h) about the origin of the chain-root frame.

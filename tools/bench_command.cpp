@@ -216,8 +216,11 @@ Point measure(const std::string& sweep, const retarget::Scene& scene, engine::Co
   v["ik_iterations"] = iterations;
   v["characters_per_second"] = compute_s > 0 ? static_cast<double>(characters.size()) / compute_s : 0.0;
   v["solves_per_second"] = compute_s > 0 ? drives / compute_s : 0.0;
+  // FABRIK's throughput over the IK pass alone: iterations × bones per chain per second.
+  const double ik_s = std::max(0.0, stage_median[2] - stage_median[1]) / 1000.0;
   v["bone_iterations_per_second"] =
-      compute_s > 0 && iterations > 0 ? static_cast<double>(iterations) * static_cast<double>(bones) / drives / compute_s : 0.0;
+      ik_s > 0 && iterations > 0 ? static_cast<double>(iterations) * static_cast<double>(bones) / drives / ik_s : 0.0;
+  v["ik_solves_per_second"] = ik_s > 0 ? drives / ik_s : 0.0;
   v["cpu_reference_ms_1_thread"] = 1000.0 * cpu_one;
   v["cpu_reference_ms_all_threads"] = 1000.0 * cpu_all;
   v["cpu_reference_threads"] = threads;

@@ -371,6 +371,10 @@ Command add_bench_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("-o,--output", options->output, "Output folder for results.json and results.csv")
       ->capture_default_str();
+  // tools/benchmark.sh passes the full sweep and lets the user's own options override it.
+  for (const char* name : {"--counts", "--joints", "--joints-count", "--frames", "--warmup", "--size", "--cpu-sample",
+                           "--output"})
+    command->get_option(name)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   add_gpu_options(*command, options->gpu);
   return {command, [options] { return run_bench(*options); }};
 }

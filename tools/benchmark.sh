@@ -2,7 +2,8 @@
 # The full benchmark (docs/benchmarks.md): set up, build a release, run `crowd bench` over
 # 100 … 1,000,000 characters and tentacles of 2 … 16 links, run the kernel micro-benchmarks, and
 # draw the plots, all into bench/ (or the folder given with -o). Other arguments go to
-# `crowd bench`, e.g. --frames 30 for steadier medians. Takes about ten minutes on two cores.
+# `crowd bench` and override the sweep's, e.g. --frames 30 for steadier medians or
+# --counts 1000,10000 for a quick look. Takes about ten minutes on two cores.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="bench"

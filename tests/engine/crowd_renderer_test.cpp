@@ -71,14 +71,12 @@ TEST(CrowdRenderer, CullingCountsOnlyCharactersInView) {
       const auto frame = renderer.render_frame(0);
       const auto camera = crowd::engine::camera_matrices(scene.camera, 128.0f / 72.0f);
       std::uint32_t expected = 0;
-      std::uint32_t bones = 0;
       for (const Character& ch : characters) {
         const glm::vec4 bounds = crowd::engine::character_bounds(scene, motion, ch);
         if (crowd::engine::sphere_in_frustum(camera.frustum, ch.position + rotate_y(glm::vec3(bounds), ch.yaw),
                                              bounds.w))
           ++expected;
       }
-      (void)bones;
       EXPECT_GT(expected, 0u);
       if (fov < 0.2f) {
         EXPECT_LT(expected, characters.size()) << "the narrow view should cull some characters";

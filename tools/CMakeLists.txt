@@ -11,6 +11,7 @@ add_library(crowd_cli STATIC
   info_command.cpp
   render_command.cpp
   frame_range.cpp
+  frame_statistics.cpp
   output_folder.cpp
   pose_dump.cpp
   progress.cpp

@@ -34,6 +34,7 @@
 #include "tools/commands.h"
 #include "tools/cpu_crowd_timer.h"
 #include "tools/frame_range.h"
+#include "tools/frame_statistics.h"
 #include "tools/gpu_session.h"
 #include "tools/output_folder.h"
 #include "tools/progress.h"
@@ -74,20 +75,6 @@ std::vector<int> parse_list(const std::string& text, const std::string& option, 
   }
   if (values.empty()) throw retarget::InputError(option + ": expected at least one value");
   return values;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
-double p95(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(v.size())));
-  return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
 }
 
 std::string cpu_model() {
@@ -175,7 +162,7 @@ Point measure(const std::string& sweep, const retarget::Scene& scene, engine::Co
     std::vector<double> times;
     for (int f = 0; f < options.frames; ++f) times.push_back(renderer->time_compute(first + f, stages[s]));
     stage_median[s] = median(times);
-    if (s == 3) full_p95 = p95(times);
+    if (s == 3) full_p95 = percentile(times, 0.95);
   }
   const auto drive_results = renderer->read_drive_results();
   std::uint64_t iterations = 0;
@@ -200,9 +187,9 @@ Point measure(const std::string& sweep, const retarget::Scene& scene, engine::Co
 
   nlohmann::json& v = point.values;
   v["frame_wall_ms_median"] = median(wall);
-  v["frame_wall_ms_p95"] = p95(wall);
+  v["frame_wall_ms_p95"] = percentile(wall, 0.95);
   v["gpu_render_ms_median"] = median(render);
-  v["gpu_render_ms_p95"] = p95(render);
+  v["gpu_render_ms_p95"] = percentile(render, 0.95);
   v["gpu_frame_compute_ms_median"] = median(compute);
   v["gpu_compute_ms_median"] = stage_median[3];
   v["gpu_compute_ms_p95"] = full_p95;

@@ -26,6 +26,7 @@
 #include "retarget/scene.h"
 #include "tools/commands.h"
 #include "tools/frame_range.h"
+#include "tools/frame_statistics.h"
 #include "tools/gpu_session.h"
 #include "tools/output_folder.h"
 #include "tools/pose_dump.h"
@@ -52,21 +53,6 @@ struct FrameRecord {
   double wall_ms = 0.0;
   engine::FrameResult gpu;
 };
-
-// The value below which `fraction` of `values` lie (nearest rank); 0 for none.
-double percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(values.size())));
-  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
-}
-
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const std::size_t mid = values.size() / 2;
-  return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
-}
 
 std::string frame_file_name(int frame) {
   char name[32];

@@ -28,6 +28,17 @@ def subtitle(doc):
     return f'{m["device"]} · {m["cpu"]}, {m["threads"]} threads · {m["width"]}×{m["height"]} · {m["date"][:10]}'
 
 
+def finish(fig, ax, folder, name):
+    """Grid, legend, layout; saves the figure as folder/name and returns the path."""
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    path = os.path.join(folder, name)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def series(points, key):
     xs = [p["characters"] for p in points if p["status"] == "ok" and p["values"].get(key, 0) > 0]
     ys = [p["values"][key] for p in points if p["status"] == "ok" and p["values"].get(key, 0) > 0]
@@ -63,13 +74,7 @@ def plot_counts(doc, folder):
     if skipped:
         title += f" (did not fit: {', '.join(str(s) for s in skipped)})"
     ax.set_title(title + "\n" + subtitle(doc), fontsize=10)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    path = os.path.join(folder, "frame_time.png")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return finish(fig, ax, folder, "frame_time.png")
 
 
 def plot_cpu(doc, folder):
@@ -88,13 +93,7 @@ def plot_cpu(doc, folder):
     ax.set_xlabel("characters")
     ax.set_ylabel("milliseconds per frame")
     ax.set_title("Retarget + IK + pose: GPU against the CPU reference\n" + subtitle(doc), fontsize=10)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    path = os.path.join(folder, "cpu_vs_gpu.png")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return finish(fig, ax, folder, "cpu_vs_gpu.png")
 
 
 def plot_joints(doc, folder):
@@ -117,13 +116,7 @@ def plot_joints(doc, folder):
     ax.set_yscale("log")
     ax.set_title(f"Per-character cost against chain length ({n} tentacles, FABRIK with cone limits)\n"
                  + subtitle(doc), fontsize=10)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    path = os.path.join(folder, "joints.png")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return finish(fig, ax, folder, "joints.png")
 
 
 def main(argv):

@@ -349,11 +349,12 @@ void CrowdRenderer::record(VkCommandBuffer cmd) {
 }
 
 template <typename T>
-std::vector<T> CrowdRenderer::read_back(const Buffer& buffer, std::uint64_t count, const char* name) const {
+std::vector<T> CrowdRenderer::read_back(const Buffer& buffer, Buffer& readback, std::uint64_t count,
+                                        const char* name) const {
   std::vector<T> values(count);
   const VkDeviceSize bytes = count * sizeof(T);
   if (bytes == 0) return values;
-  Buffer readback(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback, name);
+  if (readback.size() < bytes) readback = Buffer(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback, name);
   OneTimeCommands commands(context_, name);
   memory_barrier(commands.get(), {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
                  {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
@@ -378,7 +379,8 @@ std::uint64_t CrowdRenderer::device_bytes() const {
 }
 
 std::vector<glm::vec3> CrowdRenderer::read_joint_positions() const {
-  const auto joints = read_back<gpu::vec4>(joints_world_buffer_, data_.joint_count, "crowd.joints_world.readback");
+  const auto joints = read_back<gpu::vec4>(joints_world_buffer_, joints_readback_, data_.joint_count,
+                                                "crowd.joints_world.readback");
   std::vector<glm::vec3> positions;
   positions.reserve(joints.size());
   for (const auto& p : joints) positions.emplace_back(p);
@@ -386,7 +388,8 @@ std::vector<glm::vec3> CrowdRenderer::read_joint_positions() const {
 }
 
 std::vector<gpu::DriveResultGpu> CrowdRenderer::read_drive_results() const {
-  return read_back<gpu::DriveResultGpu>(drive_result_buffer_, data_.drive_count, "crowd.drive_results.readback");
+  return read_back<gpu::DriveResultGpu>(drive_result_buffer_, drive_results_readback_, data_.drive_count,
+                                        "crowd.drive_results.readback");
 }
 
 double CrowdRenderer::time_compute(int frame_index, std::uint32_t stage) {

@@ -93,7 +93,7 @@ class CrowdRenderer {
   void record(VkCommandBuffer cmd);
   void record_compute(VkCommandBuffer cmd);
   template <typename T>
-  std::vector<T> read_back(const Buffer& buffer, std::uint64_t count, const char* name) const;
+  std::vector<T> read_back(const Buffer& buffer, Buffer& readback, std::uint64_t count, const char* name) const;
 
   Context& context_;
   const retarget::Scene& scene_;
@@ -125,6 +125,10 @@ class CrowdRenderer {
   Buffer stats_buffer_;
   Buffer draw_args_readback_;
   Buffer stats_readback_;
+  // Host copies for read_joint_positions and read_drive_results, made at the first call and kept:
+  // `crowd render --dump-poses` reads both every frame.
+  mutable Buffer joints_readback_;
+  mutable Buffer drive_results_readback_;
   std::unique_ptr<class OverlayLines> overlays_;
 
   UniqueHandle<VkDescriptorSetLayout> set_layout_;

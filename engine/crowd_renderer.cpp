@@ -64,6 +64,14 @@ void check_crowd_fits(const Context& context, std::uint32_t characters, std::ini
                    std::to_string(limits.maxComputeWorkGroupCount[0]));
 }
 
+// "name.slot". Appended rather than concatenated: GCC 12 -Wrestrict misfires on `"x" + string`.
+std::string slot_name(const char* name, std::uint32_t slot) {
+  std::string text(name);
+  text += '.';
+  text += std::to_string(slot);
+  return text;
+}
+
 template <typename T>
 VkDeviceSize bytes_of(const std::vector<T>& v) {
   return std::max<VkDeviceSize>(16, v.size() * sizeof(T));
@@ -74,7 +82,8 @@ VkDeviceSize bytes_of(const std::vector<T>& v) {
 CrowdRenderer::CrowdRenderer(Context& context, const retarget::Scene& scene,
                              std::span<const retarget::Character> characters, VkExtent2D extent,
                              CrowdRendererOptions options)
-    : context_(context), scene_(scene), options_(options), motion_(scene) {
+    : context_(context), scene_(scene), options_(options), motion_(scene), camera_(scene.camera),
+      characters_(characters) {
   character_count_ = static_cast<std::uint32_t>(characters.size());
   group_count_ = std::max<std::uint32_t>(1, (character_count_ + CROWD_POSE_GROUP_SIZE - 1) / CROWD_POSE_GROUP_SIZE);
   // The statistics are reduced per subgroup (one partial per subgroup of every work group), and
@@ -113,7 +122,8 @@ CrowdRenderer::CrowdRenderer(Context& context, const retarget::Scene& scene,
     overlays_ = std::make_unique<OverlayLines>(context, scene, motion_, characters, set_layout_.get());
   recorder_ = std::make_unique<CommandRecorder>(context, "crowd.frame");
   fence_ = std::make_unique<Fence>(context, false, "crowd.frame.fence");
-  timestamps_ = std::make_unique<Timestamps>(context, kTimestampCount, "crowd.timestamps");
+  for (std::uint32_t s = 0; s < kFrameSlots; ++s)
+    slots_[s].timestamps = std::make_unique<Timestamps>(context, kTimestampCount, slot_name("crowd.timestamps", s));
 }
 
 CrowdRenderer::~CrowdRenderer() {
@@ -136,8 +146,11 @@ void CrowdRenderer::create_buffers() {
   const auto device_buffer = [&](VkDeviceSize bytes, VkBufferUsageFlags usage, const char* name) {
     return Buffer(context_, std::max<VkDeviceSize>(16, bytes), usage, MemoryUse::DeviceLocal, name);
   };
-  frame_buffer_ = Buffer(context_, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload,
-                         "crowd.frame_uniforms");
+  // Written in the command stream (vkCmdUpdateBuffer), so that frames in flight never see
+  // each other's uniforms.
+  frame_buffer_ = device_buffer(sizeof(gpu::FrameUniforms),
+                                VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                "crowd.frame_uniforms");
   motion_buffer_ = device_buffer(sizeof(gpu::MotionUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "crowd.motion");
   skeleton_buffer_ = device_buffer(bytes_of(data_.skeleton), kStorage, "crowd.skeleton");
   kind_buffer_ = device_buffer(bytes_of(data_.kinds), kStorage, "crowd.kinds");
@@ -163,10 +176,12 @@ void CrowdRenderer::create_buffers() {
                                     "crowd.draw_args");
   stats_buffer_ = device_buffer(VkDeviceSize{partial_count_} * sizeof(gpu::StatsPartial),
                                 kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "crowd.stats");
-  draw_args_readback_ = Buffer(context_, sizeof(gpu::DrawArgs), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback,
-                               "crowd.draw_args.readback");
-  stats_readback_ = Buffer(context_, stats_buffer_.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback,
-                           "crowd.stats.readback");
+  for (std::uint32_t s = 0; s < kFrameSlots; ++s) {
+    slots_[s].draw_args_readback = Buffer(context_, sizeof(gpu::DrawArgs), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                          MemoryUse::Readback, slot_name("crowd.draw_args.readback", s));
+    slots_[s].stats_readback = Buffer(context_, stats_buffer_.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                      MemoryUse::Readback, slot_name("crowd.stats.readback", s));
+  }
   upload(context_, motion_buffer_, std::as_bytes(std::span(&data_.motion, 1)));
   const auto upload_vector = [&](Buffer& buffer, const auto& values) {
     if (!values.empty()) upload(context_, buffer, std::as_bytes(std::span(values)));
@@ -258,9 +273,9 @@ void CrowdRenderer::create_descriptors() {
   vkUpdateDescriptorSets(context_.device(), static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
 }
 
-void CrowdRenderer::write_frame_uniforms(int frame_index, std::uint32_t stage) {
+void CrowdRenderer::write_frame_uniforms(float seconds, std::uint32_t stage) {
   const VkExtent2D extent = target_->extent();
-  const auto camera = camera_matrices(scene_.camera, static_cast<float>(extent.width) / static_cast<float>(extent.height));
+  const auto camera = camera_matrices(camera_, static_cast<float>(extent.width) / static_cast<float>(extent.height));
   const auto& light = scene_.light;
   const auto& ground = scene_.ground;
   gpu::FrameUniforms& u = uniforms_;
@@ -270,15 +285,15 @@ void CrowdRenderer::write_frame_uniforms(int frame_index, std::uint32_t stage) {
   std::copy(camera.frustum.begin(), camera.frustum.end(), u.frustum);
   // w: pixels per unit of tan(angle off the view axis), to turn a sphere's angular size into
   // its projected radius for the level of detail.
-  const float pixels_per_tan = static_cast<float>(extent.height) / (2.0f * std::tan(0.5f * scene_.camera.fov_y));
-  u.camera_position = glm::vec4(scene_.camera.position, pixels_per_tan);
+  const float pixels_per_tan = static_cast<float>(extent.height) / (2.0f * std::tan(0.5f * camera_.fov_y));
+  u.camera_position = glm::vec4(camera_.position, pixels_per_tan);
   u.light_direction = glm::vec4(glm::normalize(light.direction), light.ambient);
   u.light_color = glm::vec4(light.color, light.intensity);
   u.sky_color = glm::vec4(light.sky_color, 0.0f);
   u.ground_color = glm::vec4(ground.color, ground.size);
   u.grid_color = glm::vec4(ground.grid_color, ground.grid_spacing);
   u.background = glm::vec4(scene_.render.background, 0.0f);
-  u.time = glm::vec4(retarget::frame_seconds(scene_.render, frame_index), scene_.render.lod_pixels,
+  u.time = glm::vec4(seconds, scene_.render.lod_pixels,
                      scene_.render.lod_distant_pixels, 0.0f);
   u.counts = glm::uvec4(character_count_, scene_.motion.enabled ? 1u : 0u, stage, kCapsulesPerInstance);
   const auto split = [](VkDeviceAddress a) {
@@ -291,23 +306,29 @@ void CrowdRenderer::write_frame_uniforms(int frame_index, std::uint32_t stage) {
   u.addresses[1] = pair(drive_buffer_, joints_world_buffer_);
   u.addresses[2] = pair(drive_result_buffer_, capsule_buffer_);
   u.addresses[3] = pair(joint_rotation_buffer_, joint_rotation_buffer_);
-  frame_buffer_.write(std::as_bytes(std::span(&u, 1)));
 }
 
 void CrowdRenderer::record_compute(VkCommandBuffer cmd) {
 
-  // The previous frame read these buffers (indirect, vertex, copy); this frame rewrites them.
+  // The previous frame (possibly still in flight) read these buffers (uniforms in every shader,
+  // indirect, vertex, copy); this frame rewrites them.
   memory_barrier(cmd, {VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
+                           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
                            VK_PIPELINE_STAGE_2_COPY_BIT, 0},
                  {VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0});
+  static_assert(sizeof(gpu::FrameUniforms) % 4 == 0 && sizeof(gpu::FrameUniforms) <= 65536,
+                "vkCmdUpdateBuffer's limits");
+  vkCmdUpdateBuffer(cmd, frame_buffer_.get(), 0, sizeof(uniforms_), &uniforms_);
   gpu::DrawArgs initial{};
   initial.index_count = kCapsulesPerInstance * 6;
   vkCmdUpdateBuffer(cmd, draw_args_buffer_.get(), 0, sizeof(initial), &initial);
   // TRANSFER rather than CLEAR/COPY as the source stage: validation layers 1.3.239 track
   // vkCmdUpdateBuffer as a copy (LAVAPIPE.md).
   memory_barrier(cmd, {VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
-                 {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
+                 {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+                      VK_ACCESS_2_UNIFORM_READ_BIT});
 
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout_.get(), 0, 1, &descriptor_set_, 0,
                           nullptr);
@@ -315,9 +336,10 @@ void CrowdRenderer::record_compute(VkCommandBuffer cmd) {
   vkCmdDispatch(cmd, group_count_, 1, 1);
 }
 
-void CrowdRenderer::record(VkCommandBuffer cmd) {
-  timestamps_->reset(cmd);
-  timestamps_->write(cmd, kFrameBegin);
+void CrowdRenderer::record(VkCommandBuffer cmd, std::uint32_t slot, bool copy_to_host) {
+  Slot& out = slots_[slot];
+  out.timestamps->reset(cmd);
+  out.timestamps->write(cmd, kFrameBegin);
   record_compute(cmd);
 
   if (!options_.omit_compute_to_draw_barrier)
@@ -326,7 +348,7 @@ void CrowdRenderer::record(VkCommandBuffer cmd) {
                         VK_PIPELINE_STAGE_2_COPY_BIT,
                     VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
                         VK_ACCESS_2_TRANSFER_READ_BIT});
-  timestamps_->write(cmd, kComputeEnd);
+  out.timestamps->write(cmd, kComputeEnd);
 
   const float clear[3] = {scene_.render.background.x, scene_.render.background.y, scene_.render.background.z};
   target_->begin(cmd, clear);
@@ -338,13 +360,16 @@ void CrowdRenderer::record(VkCommandBuffer cmd) {
   vkCmdBindIndexBuffer(cmd, index_buffer_.get(), 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexedIndirect(cmd, draw_args_buffer_.get(), 0, 1, sizeof(gpu::DrawArgs));
   if (overlays_) overlays_->draw(cmd, descriptor_set_);
-  target_->end_and_copy(cmd);
-  timestamps_->write(cmd, kRenderEnd);
+  if (copy_to_host)
+    target_->end_and_copy(cmd);
+  else
+    target_->end(cmd);
+  out.timestamps->write(cmd, kRenderEnd);
 
   const VkBufferCopy args_copy{0, 0, sizeof(gpu::DrawArgs)};
-  vkCmdCopyBuffer(cmd, draw_args_buffer_.get(), draw_args_readback_.get(), 1, &args_copy);
+  vkCmdCopyBuffer(cmd, draw_args_buffer_.get(), out.draw_args_readback.get(), 1, &args_copy);
   const VkBufferCopy stats_copy{0, 0, stats_buffer_.size()};
-  vkCmdCopyBuffer(cmd, stats_buffer_.get(), stats_readback_.get(), 1, &stats_copy);
+  vkCmdCopyBuffer(cmd, stats_buffer_.get(), out.stats_readback.get(), 1, &stats_copy);
   copies_to_host_barrier(cmd);
 }
 
@@ -371,8 +396,9 @@ std::uint64_t CrowdRenderer::device_bytes() const {
   for (const Buffer* b : {&frame_buffer_, &motion_buffer_, &skeleton_buffer_, &kind_buffer_, &chain_joint_buffer_,
                           &curve_buffer_, &character_buffer_, &bone_scale_buffer_, &drive_buffer_, &joints_world_buffer_,
                           &joint_rotation_buffer_, &drive_result_buffer_, &capsule_buffer_, &index_buffer_,
-                          &draw_args_buffer_, &stats_buffer_, &draw_args_readback_, &stats_readback_})
+                          &draw_args_buffer_, &stats_buffer_})
     total += b->size();
+  for (const Slot& slot : slots_) total += slot.draw_args_readback.size() + slot.stats_readback.size();
   const VkExtent2D extent = target_->extent();
   total += std::uint64_t{extent.width} * extent.height * 4 * 3;  // colour, depth, host copy
   return total;
@@ -393,41 +419,63 @@ std::vector<gpu::DriveResultGpu> CrowdRenderer::read_drive_results() const {
 }
 
 double CrowdRenderer::time_compute(int frame_index, std::uint32_t stage) {
-  write_frame_uniforms(frame_index, stage);
+  write_frame_uniforms(retarget::frame_seconds(scene_.render, frame_index), stage);
   VkCommandBuffer cmd = recorder_->begin();
-  timestamps_->reset(cmd);
-  timestamps_->write(cmd, kFrameBegin);
+  Timestamps& timestamps = *slots_[0].timestamps;
+  timestamps.reset(cmd);
+  timestamps.write(cmd, kFrameBegin);
   record_compute(cmd);
   // The next frame's transfer and compute writes must wait for this pass.
   memory_barrier(cmd, {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
                  {VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                   VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
-  timestamps_->write(cmd, kComputeEnd);
-  timestamps_->write(cmd, kRenderEnd);  // every query is fetched: none may stay unwritten
+  timestamps.write(cmd, kComputeEnd);
+  timestamps.write(cmd, kRenderEnd);  // every query is fetched: none may stay unwritten
   recorder_->submit(fence_->get());
   fence_->wait_and_reset();
-  timestamps_->fetch();
-  return timestamps_->milliseconds(kFrameBegin, kComputeEnd);
+  timestamps.fetch();
+  return timestamps.milliseconds(kFrameBegin, kComputeEnd);
 }
 
 FrameResult CrowdRenderer::render_frame(int frame_index) {
-  write_frame_uniforms(frame_index);
-  record(recorder_->begin());
+  write_frame_uniforms(retarget::frame_seconds(scene_.render, frame_index));
+  record(recorder_->begin(), 0, true);
   recorder_->submit(fence_->get());
   fence_->wait_and_reset();
-  timestamps_->fetch();
+  return slot_result(0);
+}
 
+void CrowdRenderer::record_frame(VkCommandBuffer cmd, float seconds, std::uint32_t slot) {
+  write_frame_uniforms(seconds);
+  record(cmd, slot, false);
+}
+
+void CrowdRenderer::resize(VkExtent2D extent) {
+  context_.wait_idle();
+  target_ = std::make_unique<RenderTarget>(context_, extent, "crowd.target");
+}
+
+void CrowdRenderer::rebuild_overlays() {
+  context_.wait_idle();
+  overlays_.reset();
+  if (!scene_.overlays.characters.empty() && scene_.motion.enabled)
+    overlays_ = std::make_unique<OverlayLines>(context_, scene_, motion_, characters_, set_layout_.get());
+}
+
+FrameResult CrowdRenderer::slot_result(std::uint32_t slot) {
+  Slot& in = slots_[slot];
+  in.timestamps->fetch();
   gpu::DrawArgs args;
-  std::memcpy(&args, draw_args_readback_.mapped(), sizeof(args));
+  std::memcpy(&args, in.draw_args_readback.mapped(), sizeof(args));
   FrameResult result;
-  result.compute_ms = timestamps_->milliseconds(kFrameBegin, kComputeEnd);
-  result.render_ms = timestamps_->milliseconds(kComputeEnd, kRenderEnd);
+  result.compute_ms = in.timestamps->milliseconds(kFrameBegin, kComputeEnd);
+  result.render_ms = in.timestamps->milliseconds(kComputeEnd, kRenderEnd);
   result.visible_characters = args.visible_characters;
   result.coarse_characters = args.coarse_characters;
   result.distant_characters = args.distant_characters;
   result.capsules_drawn = args.capsule_count;
   // The subgroups' partial sums, added in index order: the same numbers every run.
-  const auto* partials = reinterpret_cast<const gpu::StatsPartial*>(stats_readback_.mapped());
+  const auto* partials = reinterpret_cast<const gpu::StatsPartial*>(in.stats_readback.mapped());
   double error_sum = 0.0, clamped = 0.0, drives = 0.0;
   for (std::uint32_t g = 0; g < partial_count_; ++g) {
     error_sum += partials[g].values.x;

@@ -8,6 +8,7 @@
 // lavapipe's vertex stage is single-threaded (LAVAPIPE.md). The per-character arrays live in
 // buffers reached by device address, so the crowd is bounded by memory, not by one binding.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -68,6 +69,25 @@ class CrowdRenderer {
   FrameResult render_frame(int frame_index);
   const RenderTarget& target() const { return *target_; }
 
+  // For a frame loop with frames in flight (the viewer): records the frame at scene time
+  // `seconds` into `cmd` without submitting it, leaving the target's colour in
+  // TRANSFER_SRC_OPTIMAL for the caller to blit. Its statistics and timings go to readback slot
+  // `slot` (< kFrameSlots), so a slot still in flight is never overwritten; read them with
+  // slot_result(slot) once that submission's fence has signalled. Every device buffer the frames
+  // share is ordered on the GPU by barriers (uniforms are written in the command stream).
+  static constexpr std::uint32_t kFrameSlots = 2;
+  void record_frame(VkCommandBuffer cmd, float seconds, std::uint32_t slot);
+  FrameResult slot_result(std::uint32_t slot);
+
+  // The camera the next frames use (initially the scene's).
+  void set_camera(const retarget::CameraSpec& camera) { camera_ = camera; }
+  const retarget::CameraSpec& camera() const { return camera_; }
+  // A new offscreen target of `extent`; waits for the device first.
+  void resize(VkExtent2D extent);
+  // Rebuilds the overlay lines from the scene's current `overlays` (the scene this renderer was
+  // made with may be changed there); waits for the device first.
+  void rebuild_overlays();
+
   const CrowdGpuData& data() const { return data_; }
   const retarget::CrowdMotion& motion() const { return motion_; }
   std::uint32_t max_capsules_per_character() const { return max_bones_; }
@@ -89,8 +109,8 @@ class CrowdRenderer {
   void create_buffers();
   void create_pipelines();
   void create_descriptors();
-  void write_frame_uniforms(int frame_index, std::uint32_t stage = kStageFull);
-  void record(VkCommandBuffer cmd);
+  void write_frame_uniforms(float seconds, std::uint32_t stage = kStageFull);
+  void record(VkCommandBuffer cmd, std::uint32_t slot, bool copy_to_host);
   void record_compute(VkCommandBuffer cmd);
   template <typename T>
   std::vector<T> read_back(const Buffer& buffer, Buffer& readback, std::uint64_t count, const char* name) const;
@@ -123,8 +143,14 @@ class CrowdRenderer {
   Buffer index_buffer_;
   Buffer draw_args_buffer_;
   Buffer stats_buffer_;
-  Buffer draw_args_readback_;
-  Buffer stats_readback_;
+  struct Slot {
+    Buffer draw_args_readback;
+    Buffer stats_readback;
+    std::unique_ptr<Timestamps> timestamps;
+  };
+  std::array<Slot, kFrameSlots> slots_;
+  retarget::CameraSpec camera_;
+  std::span<const retarget::Character> characters_;  // the caller's, for rebuild_overlays
   // Host copies for read_joint_positions and read_drive_results, made at the first call and kept:
   // `crowd render --dump-poses` reads both every frame.
   mutable Buffer joints_readback_;
@@ -141,7 +167,6 @@ class CrowdRenderer {
 
   std::unique_ptr<class CommandRecorder> recorder_;
   std::unique_ptr<class Fence> fence_;
-  std::unique_ptr<Timestamps> timestamps_;
 };
 
 }  // namespace crowd::engine

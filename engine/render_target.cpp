@@ -13,10 +13,11 @@ RenderTarget::RenderTarget(const Context& context, VkExtent2D extent, const std:
                 MemoryUse::Readback, debug_name + ".readback") {}
 
 void RenderTarget::begin(VkCommandBuffer cmd, const float clear_color[3]) const {
-  // The previous frame's copy read the colour image: the transition waits for it (WAR), and its
-  // depth tests finished before this frame's clear (WAW).
+  // The previous frame's copy or blit read the colour image: the transition waits for it (WAR),
+  // and its depth tests finished before this frame's clear (WAW).
   image_barrier(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, {VK_PIPELINE_STAGE_2_COPY_BIT, 0},
+                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                {VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, 0},
                 {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
   // DEPTH_STENCIL_ATTACHMENT_OPTIMAL rather than DEPTH_ATTACHMENT_OPTIMAL: the latter needs the
   // separateDepthStencilLayouts feature, which this context does not enable.
@@ -55,12 +56,16 @@ void RenderTarget::begin(VkCommandBuffer cmd, const float clear_color[3]) const 
   vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
-void RenderTarget::end_and_copy(VkCommandBuffer cmd) const {
+void RenderTarget::end(VkCommandBuffer cmd) const {
   vkCmdEndRendering(cmd);
   image_barrier(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                 {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
-                {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+                {VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+}
+
+void RenderTarget::end_and_copy(VkCommandBuffer cmd) const {
+  end(cmd);
   const VkExtent2D size = extent();
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};

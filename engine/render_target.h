@@ -29,6 +29,10 @@ class RenderTarget {
   // Ends rendering and copies the colour into the readback buffer. The caller makes copies
   // visible to the host afterwards (copies_to_host_barrier), once for all of a frame's copies.
   void end_and_copy(VkCommandBuffer cmd) const;
+  // Ends rendering and leaves the colour in TRANSFER_SRC_OPTIMAL, visible to copies and blits
+  // (the viewer blits it to the swapchain image).
+  void end(VkCommandBuffer cmd) const;
+  VkImage color_image() const { return color_.get(); }
 
   // RGBA8 (sRGB-encoded) pixels of the last completed frame, rows top to bottom.
   std::span<const std::uint8_t> pixels() const;

@@ -1,6 +1,7 @@
 #include "engine/overlay_lines.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/pipeline.h"
 #include "engine/render_target.h"
@@ -16,6 +17,10 @@ constexpr int kSamplesPerGridLine = 24;
 const glm::vec4 kStoredCurveColor(1.0f, 1.0f, 1.0f, 1.0f);
 const glm::vec4 kMappedCurveColor(1.0f, 0.85f, 0.1f, 1.0f);
 const glm::vec4 kGridColor(0.1f, 0.9f, 0.9f, 1.0f);
+const glm::vec4 kCuspColor(1.0f, 0.2f, 0.8f, 1.0f);
+const glm::vec4 kReachColor(0.55f, 0.95f, 0.45f, 1.0f);
+constexpr int kCircleSegments = 48;
+constexpr float kCuspMarkerSize = 0.04f;  // m, half the arm of a cusp's cross
 
 void add_polyline(std::vector<LineVertex>& out, const std::vector<glm::vec3>& points, glm::vec4 color) {
   for (std::size_t i = 1; i < points.size(); ++i) {
@@ -36,6 +41,16 @@ std::vector<glm::vec3> curve_samples(const retarget::VectorCurve& curve) {
   return points;
 }
 
+// A three-armed cross at `center`: visible from any side.
+void add_cross(std::vector<LineVertex>& out, glm::vec3 center, float size, glm::vec4 color) {
+  for (int axis = 0; axis < 3; ++axis) {
+    glm::vec3 arm(0.0f);
+    arm[axis] = size;
+    out.push_back({glm::vec4(center - arm, 1.0f), color});
+    out.push_back({glm::vec4(center + arm, 1.0f), color});
+  }
+}
+
 }  // namespace
 
 std::vector<LineVertex> overlay_line_vertices(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
@@ -53,10 +68,34 @@ std::vector<LineVertex> overlay_line_vertices(const retarget::Scene& scene, cons
         return retarget::character_to_world(character, retarget.chain_root + chain_local);
       };
       const std::vector<glm::vec3> samples = curve_samples(curve);
-      if (s == 0 && d == 0 && overlays.stored_curve) {
+      const bool stored_here = s == 0 && d == 0 && overlays.stored_curve;
+      if (stored_here) {
         std::vector<glm::vec3> stored;
         for (const glm::vec3& p : samples) stored.push_back(to_world(p));
         add_polyline(lines, stored, kStoredCurveColor);
+      }
+      if (overlays.cusps) {
+        const float size = kCuspMarkerSize * character.scale;
+        for (const auto& vertex : curve.vertices) {
+          if (!vertex.cusp) continue;
+          if (overlays.mapped_curve) add_cross(lines, to_world(retarget::map_point(retarget.mapping, vertex.position)), size, kCuspColor);
+          if (stored_here) add_cross(lines, to_world(vertex.position), size, kCuspColor);
+        }
+      }
+      if (overlays.reach_spheres) {
+        // Three great circles of the largest reach about the chain root.
+        const float radius = retarget.reach.max_reach;
+        for (int plane = 0; plane < 3; ++plane) {
+          std::vector<glm::vec3> circle;
+          for (int k = 0; k <= kCircleSegments; ++k) {
+            const float a = 6.2831853f * static_cast<float>(k) / kCircleSegments;
+            glm::vec3 offset(0.0f);
+            offset[plane] = radius * std::cos(a);
+            offset[(plane + 1) % 3] = radius * std::sin(a);
+            circle.push_back(to_world(retarget.reach.root + offset));
+          }
+          add_polyline(lines, circle, kReachColor);
+        }
       }
       if (overlays.mapped_curve) {
         std::vector<glm::vec3> mapped;

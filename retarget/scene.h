@@ -93,6 +93,10 @@ struct MotionSpec {
   float tolerance = 1e-5f;        // m: FABRIK's reached distance
   Distribution phase{0.0f, 0.0f}; // s of curve time added per character
   Distribution speed{1.0f, 1.0f}; // curve seconds per second, per character
+  // The raw samples the curve was vectorized from ("samples", optional): the viewer re-vectorizes
+  // them live when the vectorization parameters change. Closed like the curve, with its model.
+  std::optional<RawCurve> samples;
+  std::string samples_source;
 };
 
 // What is drawn over the crowd for some characters: the stored curve (in the first selected
@@ -103,6 +107,8 @@ struct OverlaySpec {
   bool stored_curve = false;
   bool mapped_curve = true;
   bool surface_grid = true;
+  bool cusps = false;          // markers on the stored and mapped curves' cusp vertices
+  bool reach_spheres = false;  // each selected chain's reach about its chain root
 };
 
 struct CameraSpec {

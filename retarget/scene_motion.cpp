@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "retarget/curve_csv.h"
 #include "retarget/grid_mapping.h"
 #include "retarget/input_error.h"
 #include "retarget/scene_sections.h"
@@ -59,8 +60,8 @@ void refit(VectorCurve& curve, const std::optional<JsonField>& surface_field, co
 }  // namespace
 
 MotionSpec read_motion(const JsonField& field, const fs::path& scene_path) {
-  field.expect_object({"curve", "playback", "surface", "grid", "ratio", "solver", "iterations", "tolerance",
-                       "phase_s", "speed"});
+  field.expect_object({"curve", "samples", "playback", "surface", "grid", "ratio", "solver", "iterations",
+                       "tolerance", "phase_s", "speed"});
   MotionSpec motion;
   motion.enabled = true;
   const JsonField curve = field.required("curve");
@@ -72,6 +73,15 @@ MotionSpec read_motion(const JsonField& field, const fs::path& scene_path) {
   motion.curve = parse_vector_curve_json(text, motion.curve_source);
   if (motion.curve.model.bone_lengths.empty())
     curve.fail("the curve has no standard model (model.bone_lengths) to scale characters by");
+  if (const auto samples = field.member("samples")) {
+    const std::string path = samples->as_string();
+    if (!path.ends_with(".csv")) samples->fail("expected the raw samples as a curve CSV (.csv), got \"" + path + "\"");
+    const std::string csv = read_scene_file(*samples, scene_path, "samples file", motion.samples_source);
+    CurveCsvOptions options;
+    options.closed = motion.curve.closed;
+    motion.samples = parse_curve_csv(csv, motion.samples_source, options);
+    motion.samples->model = motion.curve.model;
+  }
   const auto surface = field.member("surface");
   const auto grid = field.member("grid");
   if (surface || grid) refit(motion.curve, surface, grid);
@@ -100,7 +110,7 @@ MotionSpec read_motion(const JsonField& field, const fs::path& scene_path) {
 }
 
 OverlaySpec read_overlays(const JsonField& field, int character_count) {
-  field.expect_object({"characters", "stored_curve", "mapped_curve", "surface_grid"});
+  field.expect_object({"characters", "stored_curve", "mapped_curve", "surface_grid", "cusps", "reach_spheres"});
   OverlaySpec overlays;
   if (const auto characters = field.member("characters"))
     for (const JsonField& index : characters->elements())
@@ -109,6 +119,8 @@ OverlaySpec read_overlays(const JsonField& field, int character_count) {
   if (const auto stored = field.member("stored_curve")) overlays.stored_curve = read_bool(*stored);
   if (const auto mapped = field.member("mapped_curve")) overlays.mapped_curve = read_bool(*mapped);
   if (const auto grid = field.member("surface_grid")) overlays.surface_grid = read_bool(*grid);
+  if (const auto cusps = field.member("cusps")) overlays.cusps = read_bool(*cusps);
+  if (const auto reach = field.member("reach_spheres")) overlays.reach_spheres = read_bool(*reach);
   if (overlays.stored_curve && overlays.characters.empty())
     field.fail("stored_curve is drawn at the first selected character: list one in \"characters\"");
   return overlays;

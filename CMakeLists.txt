@@ -37,6 +37,7 @@ add_subdirectory(scenes)
 add_subdirectory(shaders)
 add_subdirectory(retarget)
 add_subdirectory(engine)
+add_subdirectory(engine/viewer)
 add_subdirectory(tools)
 
 if(CROWD_BUILD_TESTS)

@@ -45,7 +45,18 @@ int type_rank(VkPhysicalDeviceType type) {
 }
 
 // Why a device is unusable, or nullopt when it has everything we need.
-std::optional<std::string> unsuitable(VkPhysicalDevice device, std::uint32_t* queue_family) {
+bool has_device_extension(VkPhysicalDevice device, const char* name) {
+  std::uint32_t count = 0;
+  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
+  std::vector<VkExtensionProperties> extensions(count);
+  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data());
+  return std::any_of(extensions.begin(), extensions.end(),
+                     [&](const auto& e) { return std::strcmp(e.extensionName, name) == 0; });
+}
+
+std::optional<std::string> unsuitable(VkPhysicalDevice device, std::uint32_t* queue_family, bool swapchain) {
+  if (swapchain && !has_device_extension(device, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
+    return std::string("cannot present to a window (no VK_KHR_swapchain)");
   VkPhysicalDeviceProperties properties;
   vkGetPhysicalDeviceProperties(device, &properties);
   if (properties.apiVersion < VK_API_VERSION_1_3) return "supports only Vulkan " +
@@ -89,7 +100,7 @@ Context::Context(const ContextOptions& options)
   try {
     create_instance(options);
     pick_physical_device(options);
-    create_device();
+    create_device(options.swapchain);
   } catch (...) {
     destroy();  // the destructor does not run for a constructor that throws
     throw;
@@ -120,6 +131,11 @@ void Context::create_instance(const ContextOptions& options) {
   }
   debug_utils_ = has_instance_extension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   if (debug_utils_) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  for (const std::string& name : options.instance_extensions) {
+    if (!has_instance_extension(name.c_str()))
+      throw NoDeviceError("the Vulkan instance lacks " + name + ", which the window system needs");
+    extensions.push_back(name.c_str());
+  }
 
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = options.application_name.c_str();
@@ -177,7 +193,7 @@ void Context::pick_physical_device(const ContextOptions& options) {
       continue;
     }
     std::uint32_t family = 0;
-    if (auto why = unsuitable(device, &family)) {
+    if (auto why = unsuitable(device, &family, options.swapchain)) {
       rejected += std::string("; ") + properties.deviceName + ": " + *why;
       continue;
     }
@@ -213,7 +229,7 @@ void Context::pick_physical_device(const ContextOptions& options) {
   }
 }
 
-void Context::create_device() {
+void Context::create_device(bool swapchain) {
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
   queue_info.queueFamilyIndex = queue_family_;
@@ -231,6 +247,11 @@ void Context::create_device() {
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue_info;
+  const char* swapchain_extension = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+  if (swapchain) {
+    info.enabledExtensionCount = 1;
+    info.ppEnabledExtensionNames = &swapchain_extension;
+  }
   CROWD_VK(vkCreateDevice(physical_device_, &info, nullptr, &device_));
   vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
   name(queue_, "crowd.queue");

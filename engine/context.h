@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -28,6 +29,10 @@ struct ContextOptions {
   // Never map device-local memory, so uploads take the staging path of discrete GPUs even on
   // lavapipe (tests use it to validate that path).
   bool force_staging = false;
+  // Presentation (the viewer): instance extensions the window system needs (GLFW names them)
+  // and VK_KHR_swapchain on the device.
+  std::vector<std::string> instance_extensions;
+  bool swapchain = false;
 };
 
 // Reads CROWD_VALIDATE=1 and CROWD_DEVICE=name from the environment on top of `options`.
@@ -78,7 +83,7 @@ class Context {
  private:
   void create_instance(const ContextOptions& options);
   void pick_physical_device(const ContextOptions& options);
-  void create_device();
+  void create_device(bool swapchain);
   void destroy();
   void set_name(VkObjectType type, std::uint64_t handle, const std::string& debug_name) const;
 

@@ -15,10 +15,11 @@ add_library(crowd_cli STATIC
   output_folder.cpp
   pose_dump.cpp
   progress.cpp
-  video_encoder.cpp)
+  video_encoder.cpp
+  view_command.cpp)
 target_include_directories(crowd_cli PUBLIC "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(crowd_cli
-  PUBLIC crowd_engine crowd_retarget CLI11::CLI11
+  PUBLIC crowd_engine crowd_viewer crowd_retarget CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json crowd_warnings)
 
 add_executable(crowd crowd_main.cpp)

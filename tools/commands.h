@@ -22,5 +22,6 @@ Command add_render_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_info_command(CLI::App& app);
 Command add_curve_command(CLI::App& app);
+Command add_view_command(CLI::App& app);
 
 }  // namespace crowd::tools

@@ -1,0 +1,20 @@
+# The real-time viewer (`crowd view`): the only code that touches GLFW and Dear ImGui
+# (DESIGN.md). Dear ImGui comes from Debian's libimgui-dev, with its GLFW and Vulkan backends.
+find_package(glfw3 3.3 REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+add_library(crowd_viewer STATIC
+  hud_backend.cpp
+  input_script.cpp
+  orbit_camera.cpp
+  picking.cpp
+  presenter.cpp
+  swapchain.cpp
+  viewer_app.cpp
+  viewer_hud.cpp
+  window.cpp)
+target_include_directories(crowd_viewer PUBLIC "${PROJECT_SOURCE_DIR}")
+# The backends' headers are included as <backends/imgui_impl_*.h> under the imgui folder.
+target_link_libraries(crowd_viewer
+  PUBLIC crowd_engine
+  PRIVATE glfw PkgConfig::IMGUI crowd_warnings)

@@ -1,0 +1,470 @@
+#include "engine/viewer/viewer_app.h"
+
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/atomic_file.h"
+#include "engine/png_file.h"
+#include "engine/viewer/picking.h"
+#include "retarget/input_error.h"
+#include "retarget/vector_curve.h"
+
+namespace crowd::engine::viewer {
+namespace {
+
+constexpr float kOrbitRadiansPerPixel = 0.006f;
+constexpr float kKeyOrbitStep = 0.08f;   // rad per arrow key press
+constexpr float kKeyPanPixels = 40.0f;   // per W/A/S/D press
+constexpr float kDragThreshold = 4.0f;   // pixels: below this a press and release is a click
+constexpr int kPickedSampleEvery = 10;   // frames between reads of the picked character's drives
+constexpr int kUntimedFrames = 3;        // first frames left out of the report (shader compiles)
+
+// The crowd's bounding sphere, from the character roots and a standing height.
+void crowd_sphere(std::span<const retarget::Character> characters, glm::vec3& center, float& radius) {
+  glm::vec3 low(1e30f), high(-1e30f);
+  for (const auto& c : characters) {
+    low = glm::min(low, c.position);
+    high = glm::max(high, c.position + glm::vec3(0.0f, 2.0f * c.scale, 0.0f));
+  }
+  if (characters.empty()) low = high = glm::vec3(0.0f);
+  center = 0.5f * (low + high);
+  radius = std::max(1.0f, 0.5f * glm::length(high - low));
+}
+
+}  // namespace
+
+ViewerApp::ViewerApp(Context& context, Window& window, retarget::Scene scene, ViewerOptions options)
+    : context_(context), window_(window), scene_(std::move(scene)), options_(std::move(options)),
+      camera_(scene_.camera) {
+  const auto& parameters = scene_.motion.curve.parameters;
+  if (parameters.k > 0) k_ = parameters.k;
+  if (parameters.threshold > 0.0f) threshold_ = parameters.threshold;
+  if (parameters.distance > 0.0f) distance_ = parameters.distance;
+  if (!scene_.overlays.characters.empty()) {
+    show_stored_ = scene_.overlays.stored_curve;
+    show_mapped_ = scene_.overlays.mapped_curve;
+    show_grids_ = scene_.overlays.surface_grid;
+    show_cusps_ = scene_.overlays.cusps;
+    show_reach_ = scene_.overlays.reach_spheres;
+  }
+  scene_overlay_characters_ = scene_.overlays.characters;
+  presenter_ = std::make_unique<Presenter>(context_, window_, options_.present_mode);
+  characters_ = retarget::generate_crowd(scene_.characters, scene_.seed, scene_.motion);
+  requested_count_ = static_cast<int>(characters_.size());
+  update_overlays();
+  renderer_ = std::make_unique<CrowdRenderer>(context_, scene_, characters_, presenter_->extent());
+  if (options_.hud)
+    hud_ = std::make_unique<HudBackend>(context_, window_, presenter_->overlay_render_pass(), presenter_->image_count());
+  last_frame_time_ = std::chrono::steady_clock::now();
+  start_time_ = last_frame_time_;
+}
+
+ViewerApp::~ViewerApp() { context_.wait_idle(); }
+
+float ViewerApp::clock_seconds() const {
+  if (options_.fixed_step) return static_cast<float>(presented_) / scene_.render.fps;
+  return std::chrono::duration<float>(std::chrono::steady_clock::now() - start_time_).count();
+}
+
+glm::vec2 ViewerApp::viewport() const {
+  const VkExtent2D e = presenter_->extent();
+  return {static_cast<float>(e.width), static_cast<float>(e.height)};
+}
+
+// --- crowd and curve edits ---------------------------------------------------------------------
+
+void ViewerApp::rebuild_crowd() {
+  const retarget::Scene before = scene_backup_ ? *scene_backup_ : scene_;
+  scene_backup_.reset();
+  context_.wait_idle();
+  renderer_.reset();
+  slot_valid_.fill(false);
+  const auto build = [&] {
+    characters_ = retarget::generate_crowd(scene_.characters, scene_.seed, scene_.motion);
+    if (picked_ && *picked_ >= static_cast<int>(characters_.size())) picked_.reset();
+    update_overlays();
+    renderer_ = std::make_unique<CrowdRenderer>(context_, scene_, characters_, presenter_->extent());
+  };
+  try {
+    build();
+  } catch (const retarget::InputError& error) {
+    status_ = error.what();
+    std::fprintf(stderr, "crowd view: %s (the edit is undone)\n", error.what());
+    scene_ = before;
+    requested_count_ = scene_.characters.count;
+    build();
+  }
+  ++report_.crowd_rebuilds;
+  if (options_.verbose)
+    std::fprintf(stderr, "crowd view: crowd rebuilt: %zu characters, curve %s (%zu vertices)\n", characters_.size(),
+                 scene_.motion.curve_source.c_str(), scene_.motion.curve.vertices.size());
+}
+
+void ViewerApp::update_overlays() {
+  auto& overlays = scene_.overlays;
+  overlays.characters.clear();
+  if (picked_) {
+    overlays.characters.push_back(*picked_);
+  } else {
+    for (int c : scene_overlay_characters_)
+      if (c < static_cast<int>(characters_.size())) overlays.characters.push_back(c);
+  }
+  overlays.stored_curve = show_stored_ && !overlays.characters.empty();
+  overlays.mapped_curve = show_mapped_;
+  overlays.surface_grid = show_grids_;
+  overlays.cusps = show_cusps_;
+  overlays.reach_spheres = show_reach_;
+}
+
+void ViewerApp::install_curve(retarget::BuiltVectorCurve built, const std::optional<retarget::RawCurve>& samples,
+                              const std::string& source) {
+  scene_backup_ = scene_;
+  scene_.motion.enabled = true;
+  scene_.motion.curve = std::move(built.curve);
+  scene_.motion.curve_source = source;
+  if (samples) scene_.motion.samples = samples;
+  pending_rebuild_ = true;
+}
+
+retarget::VectorCurveOptions ViewerApp::vectorize_options(const retarget::RawCurve& raw) const {
+  retarget::VectorCurveOptions options;
+  options.vectorize.chord_ratio.k = k_;
+  options.vectorize.chord_ratio.threshold = threshold_;
+  options.vectorize.distance = distance_;
+  (void)raw;
+  return options;
+}
+
+void ViewerApp::revectorize() {
+  if (!scene_.motion.samples) {
+    status_ = "no raw samples to re-vectorize: name them in the scene (motion.samples) or record a curve (R)";
+    return;
+  }
+  try {
+    retarget::VectorCurveOptions options = vectorize_options(*scene_.motion.samples);
+    // The stored curve's surface kind and grid cells stay: only the vectorization changes.
+    options.surface.force = scene_.motion.curve.surface.kind;
+    options.grid_rows = scene_.motion.curve.grid.rows;
+    options.grid_columns = scene_.motion.curve.grid.columns;
+    auto built = retarget::build_vector_curve(*scene_.motion.samples, options);
+    status_ = "re-vectorized: " + std::to_string(built.curve.vertices.size()) + " vertices";
+    install_curve(std::move(built), std::nullopt, scene_.motion.samples_source + " (re-vectorized in the viewer)");
+  } catch (const retarget::InputError& error) {
+    status_ = error.what();
+  }
+}
+
+void ViewerApp::save_curve() {
+  try {
+    write_file_atomically(options_.record_path, retarget::write_vector_curve_json(scene_.motion.curve));
+    status_ = "saved " + options_.record_path.string();
+    std::fprintf(stderr, "crowd view: saved the curve to %s\n", options_.record_path.string().c_str());
+  } catch (const std::exception& error) {
+    status_ = error.what();
+  }
+}
+
+// --- recording (Fig. 9) ------------------------------------------------------------------------
+
+void ViewerApp::enter_record_mode(bool on) {
+  if (on == record_mode_) return;
+  if (on && !scene_.motion.enabled) {
+    status_ = "recording needs a curve's standard model: this scene has no motion section";
+    return;
+  }
+  record_mode_ = on;
+  if (!on) {
+    if (recorder_ && recorder_->recording()) finish_recording();
+    if (camera_before_record_) camera_ = *camera_before_record_;
+    camera_before_record_.reset();
+    return;
+  }
+  // Model-1 stands left of the crowd's front row, its motion plane facing the crowd's camera.
+  float min_x = 0.0f, max_z = 0.0f;
+  for (const auto& c : characters_) {
+    min_x = std::min(min_x, c.position.x);
+    max_z = std::max(max_z, c.position.z);
+  }
+  try {
+    recorder_ = std::make_unique<retarget::CurveRecorder>(scene_.motion.curve.model,
+                                                          glm::vec3(min_x - 1.5f, 1.4f, max_z + 1.0f));
+  } catch (const retarget::InputError& error) {
+    status_ = error.what();
+    record_mode_ = false;
+    return;
+  }
+  camera_before_record_ = camera_;
+  retarget::CameraSpec view = camera_.spec();
+  const glm::vec3 root = recorder_->chain_root();
+  view.target = root + glm::vec3(0.6f, -0.3f, 0.0f);
+  view.position = view.target + glm::vec3(0.9f, 0.5f, 3.2f);
+  camera_ = OrbitCamera(view);
+  status_ = "record mode: hold the left button on Model-1's plane and move; release to store the curve";
+}
+
+void ViewerApp::record_sample() {
+  glm::vec3 hit;
+  const Ray ray = pixel_ray(camera_.spec(), mouse_.position * window_pixel_scale(), viewport());
+  if (intersect_plane(ray, recorder_->chain_root(), recorder_->plane_normal(), hit))
+    recorder_->sample(hit, clock_seconds());
+}
+
+void ViewerApp::finish_recording() {
+  try {
+    retarget::RawCurve raw = recorder_->end();
+    retarget::VectorCurveOptions options = vectorize_options(raw);
+    auto built = retarget::build_vector_curve(raw, options);
+    last_samples_ = raw.points;
+    last_polyline_.clear();
+    last_cusps_.clear();
+    for (const auto& v : built.curve.vertices) {
+      last_polyline_.push_back(v.position);
+      last_cusps_.push_back(v.cusp);
+    }
+    write_file_atomically(options_.record_path, retarget::write_vector_curve_json(built.curve));
+    ++report_.recordings_saved;
+    std::fprintf(stderr, "crowd view: recorded %zu samples -> %zu vertices (%zu cusps), saved to %s\n",
+                 raw.points.size(), built.curve.vertices.size(),
+                 static_cast<std::size_t>(std::count(last_cusps_.begin(), last_cusps_.end(), true)),
+                 options_.record_path.string().c_str());
+    status_ = "recorded " + std::to_string(raw.points.size()) + " samples, " +
+              std::to_string(built.curve.vertices.size()) + " vertices; saved " + options_.record_path.string();
+    install_curve(std::move(built), raw, options_.record_path.string());
+  } catch (const std::exception& error) {
+    status_ = error.what();
+    std::fprintf(stderr, "crowd view: %s\n", error.what());
+  }
+}
+
+// --- input -------------------------------------------------------------------------------------
+
+glm::vec2 ViewerApp::window_pixel_scale() const {
+  int w = 0, h = 0;
+  glfwGetWindowSize(window_.get(), &w, &h);
+  const glm::vec2 size = viewport();
+  return {w > 0 ? size.x / static_cast<float>(w) : 1.0f, h > 0 ? size.y / static_cast<float>(h) : 1.0f};
+}
+
+void ViewerApp::apply(const InputEvent& event) {
+  switch (event.kind) {
+    case InputKind::Move: on_move(event.position); break;
+    case InputKind::Press: on_press(event); break;
+    case InputKind::Release: on_release(event); break;
+    case InputKind::Scroll:
+      mouse_.wheel += event.scroll;
+      if (!(hud_ && hud_->wants_mouse())) camera_.zoom(event.scroll);
+      break;
+    case InputKind::Key: on_key(event.key, event.shift); break;
+    case InputKind::Resize: window_.set_size(event.width, event.height); break;
+  }
+}
+
+void ViewerApp::on_press(const InputEvent& event) {
+  mouse_.buttons |= 1u << event.button;
+  mouse_.press_position = mouse_.position;
+  mouse_.dragged = false;
+  mouse_.shift = event.shift;
+  press_on_hud_ = hud_ && hud_visible_ && hud_->wants_mouse();
+  if (press_on_hud_) return;
+  if (record_mode_ && event.button == kMouseLeft && !event.shift) {
+    recorder_->begin();
+    record_sample();
+  }
+}
+
+void ViewerApp::on_release(const InputEvent& event) {
+  mouse_.buttons &= ~(1u << event.button);
+  if (press_on_hud_) return;
+  if (event.button != kMouseLeft) return;
+  if (record_mode_ && recorder_ && recorder_->recording()) {
+    finish_recording();
+    return;
+  }
+  if (!mouse_.dragged && !record_mode_) pick(mouse_.position);
+}
+
+void ViewerApp::on_move(glm::vec2 position) {
+  const glm::vec2 delta = position - mouse_.position;
+  mouse_.position = position;
+  if (mouse_.buttons == 0 || press_on_hud_) return;
+  if (glm::length(position - mouse_.press_position) > kDragThreshold) mouse_.dragged = true;
+  const bool left = mouse_.buttons & (1u << kMouseLeft);
+  const bool pan = (mouse_.buttons & ((1u << kMouseRight) | (1u << kMouseMiddle))) || (left && mouse_.shift);
+  if (record_mode_ && left && !mouse_.shift) return;  // recording: sampled once per frame
+  if (pan)
+    camera_.pan(delta * window_pixel_scale(), viewport().y);
+  else if (left)
+    camera_.orbit(-delta.x * kOrbitRadiansPerPixel, delta.y * kOrbitRadiansPerPixel);
+}
+
+void ViewerApp::step(float frames) {
+  paused_ = true;
+  scene_time_ = std::max(0.0, scene_time_ + frames / scene_.render.fps);
+}
+
+void ViewerApp::on_key(int key, bool shift) {
+  if (hud_ && hud_visible_ && hud_->wants_keyboard()) return;
+  switch (key) {
+    case GLFW_KEY_ESCAPE: window_.request_close(); break;
+    case GLFW_KEY_F: frame_crowd(); break;
+    case GLFW_KEY_SPACE: paused_ = !paused_; break;
+    case GLFW_KEY_PERIOD: step(shift ? 10.0f : 1.0f); break;
+    case GLFW_KEY_COMMA: step(shift ? -10.0f : -1.0f); break;
+    case GLFW_KEY_RIGHT_BRACKET: speed_ = std::min(8.0f, speed_ * 1.25f); break;
+    case GLFW_KEY_LEFT_BRACKET: speed_ = std::max(0.05f, speed_ / 1.25f); break;
+    case GLFW_KEY_LEFT: camera_.orbit(kKeyOrbitStep, 0.0f); break;
+    case GLFW_KEY_RIGHT: camera_.orbit(-kKeyOrbitStep, 0.0f); break;
+    case GLFW_KEY_UP: camera_.orbit(0.0f, kKeyOrbitStep); break;
+    case GLFW_KEY_DOWN: camera_.orbit(0.0f, -kKeyOrbitStep); break;
+    case GLFW_KEY_EQUAL: camera_.zoom(1.0f); break;
+    case GLFW_KEY_MINUS: camera_.zoom(-1.0f); break;
+    case GLFW_KEY_W: camera_.pan({0.0f, kKeyPanPixels}, viewport().y); break;
+    case GLFW_KEY_S: camera_.pan({0.0f, -kKeyPanPixels}, viewport().y); break;
+    case GLFW_KEY_A: camera_.pan({kKeyPanPixels, 0.0f}, viewport().y); break;
+    case GLFW_KEY_D: camera_.pan({-kKeyPanPixels, 0.0f}, viewport().y); break;
+    case GLFW_KEY_R: enter_record_mode(!record_mode_); break;
+    case GLFW_KEY_H: hud_visible_ = !hud_visible_; break;
+    case GLFW_KEY_C:
+      picked_.reset();
+      pending_overlays_ = true;
+      break;
+    default: break;
+  }
+}
+
+void ViewerApp::frame_crowd() {
+  glm::vec3 center;
+  float radius;
+  crowd_sphere(characters_, center, radius);
+  const glm::vec2 size = viewport();
+  camera_.frame(center, radius, size.x / std::max(1.0f, size.y));
+}
+
+void ViewerApp::pick(glm::vec2 position) {
+  const Ray ray = pixel_ray(camera_.spec(), position * window_pixel_scale(), viewport());
+  const std::vector<glm::vec3> joints = renderer_->read_joint_positions();
+  picked_ = pick_character(ray, scene_, characters_, renderer_->data().characters, joints);
+  picked_error_sum_ = picked_error_max_ = 0.0;
+  picked_samples_ = picked_clamped_ = 0;
+  picked_ratios_.clear();
+  if (picked_) {
+    const auto& character = characters_[static_cast<std::size_t>(*picked_)];
+    const auto drives = renderer_->motion().drives(character.kind);
+    for (std::size_t d = 0; d < drives.size(); ++d)
+      picked_ratios_.push_back(renderer_->motion().make_drive(character, d).ratio);
+    sample_picked();
+  }
+  report_.picked = picked_;
+  pending_overlays_ = true;
+}
+
+void ViewerApp::sample_picked() {
+  if (!picked_ || !scene_.motion.enabled) return;
+  const auto& packed = renderer_->data().characters[static_cast<std::size_t>(*picked_)];
+  const std::size_t count = renderer_->motion().drives(characters_[static_cast<std::size_t>(*picked_)].kind).size();
+  const auto results = renderer_->read_drive_results();
+  for (std::size_t d = 0; d < count && packed.first_drive + d < results.size(); ++d) {
+    const auto& r = results[packed.first_drive + d];
+    picked_error_sum_ += r.error;
+    picked_error_max_ = std::max(picked_error_max_, static_cast<double>(r.error));
+    picked_clamped_ += r.clamped ? 1 : 0;
+    ++picked_samples_;
+  }
+}
+
+// --- the frame loop ----------------------------------------------------------------------------
+
+ViewerReport ViewerApp::run() {
+  std::size_t next_event = 0;
+  const bool scripted = !options_.script.empty();
+  while (!window_.should_close()) {
+    if (options_.frames && presented_ >= *options_.frames) break;
+    // Edits made in the HUD last frame: applied here, when no command buffer is being recorded.
+    if (pending_revectorize_) {
+      pending_revectorize_ = false;
+      revectorize();
+    }
+    if (pending_rebuild_) {
+      pending_rebuild_ = false;
+      pending_overlays_ = false;
+      rebuild_crowd();
+    }
+    if (pending_overlays_) {
+      pending_overlays_ = false;
+      update_overlays();
+      renderer_->rebuild_overlays();
+    }
+
+    std::vector<InputEvent> events;
+    window_.poll(events, !scripted);
+    while (next_event < options_.script.size() && options_.script[next_event].frame <= presented_)
+      events.push_back(options_.script[next_event++].event);
+    mouse_.wheel = 0.0f;
+    for (const InputEvent& e : events) apply(e);
+    if (record_mode_ && recorder_ && recorder_->recording()) record_sample();
+    if (pending_rebuild_) continue;  // a recording just ended: take it up before drawing
+
+    const auto now = std::chrono::steady_clock::now();
+    const double wall_ms = std::chrono::duration<double, std::milli>(now - last_frame_time_).count();
+    last_frame_time_ = now;
+    const double dt = options_.fixed_step ? 1.0 / scene_.render.fps : std::min(0.1, wall_ms / 1000.0);
+    if (!paused_) scene_time_ += dt * speed_;
+
+    const auto frame = presenter_->begin_frame();
+    if (!frame) {
+      if (window_.framebuffer_extent().width == 0) window_.wait();  // minimised: sleep, do not spin
+      continue;
+    }
+    if (slot_valid_[frame->slot]) {
+      last_result_ = renderer_->slot_result(frame->slot);
+      if (presented_ >= kUntimedFrames) {
+        compute_sum_ += last_result_.compute_ms;
+        render_sum_ += last_result_.render_ms;
+        wall_sum_ += wall_ms;
+        ++timed_frames_;
+      }
+    }
+    frame_ms_smoothed_ = frame_ms_smoothed_ == 0.0 ? wall_ms : 0.9 * frame_ms_smoothed_ + 0.1 * wall_ms;
+    const VkExtent2D extent = presenter_->extent();
+    const VkExtent2D target = renderer_->target().extent();
+    if (extent.width != target.width || extent.height != target.height) {
+      renderer_->resize(extent);
+      if (hud_) hud_->set_image_count(presenter_->image_count());
+    }
+    renderer_->set_camera(camera_.spec());
+    renderer_->record_frame(frame->cmd, static_cast<float>(scene_time_), frame->slot);
+    slot_valid_[frame->slot] = true;
+    presenter_->blit(*frame, renderer_->target().color_image(), renderer_->target().extent());
+    presenter_->begin_overlay_pass(*frame);
+    if (hud_) {
+      hud_->new_frame(mouse_.position, mouse_.buttons, mouse_.wheel);
+      if (record_mode_) draw_model_overlay();
+      if (hud_visible_) draw_hud(last_result_);
+      hud_->render(frame->cmd);
+    }
+    presenter_->end_overlay_pass(*frame);
+    const bool capture = options_.screenshot && options_.frames && presented_ + 1 == *options_.frames;
+    presenter_->end_frame(*frame, capture);
+    ++presented_;
+    if (capture) {
+      const RgbaImage image = presenter_->captured();
+      write_png(*options_.screenshot, image.width, image.height, image.pixels);
+    }
+    if (picked_ && presented_ % kPickedSampleEvery == 0) sample_picked();
+  }
+  context_.wait_idle();
+  report_.frames_presented = presented_;
+  report_.swapchain_rebuilds = presenter_->rebuilds();
+  report_.characters = static_cast<std::uint32_t>(characters_.size());
+  if (timed_frames_ > 0) {
+    report_.mean_frame_ms = wall_sum_ / timed_frames_;
+    report_.mean_compute_ms = compute_sum_ / timed_frames_;
+    report_.mean_render_ms = render_sum_ / timed_frames_;
+  }
+  return report_;
+}
+
+}  // namespace crowd::engine::viewer

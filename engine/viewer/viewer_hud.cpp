@@ -1,0 +1,240 @@
+// The viewer's HUD panels and the record mode's drawing of Model-1, both with Dear ImGui. Edits
+// only set the scene and a pending flag: ViewerApp::run applies them between frames.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <imgui.h>
+
+#include "engine/camera.h"
+#include "engine/viewer/viewer_app.h"
+#include "retarget/curve_sampling.h"
+
+namespace crowd::engine::viewer {
+namespace {
+
+// World point to window pixels; false behind the eye.
+bool project(const glm::mat4& view_projection, glm::vec2 size, glm::vec2 pixel_scale, glm::vec3 p, ImVec2& out) {
+  const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
+  if (clip.w <= 1e-4f) return false;
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  const glm::vec2 pixel = (0.5f * ndc + 0.5f) * size / pixel_scale;
+  out = ImVec2(pixel.x, pixel.y);
+  return true;
+}
+
+// Edits a distribution in place; true when an edit was finished (slider released).
+bool edit_distribution(const char* label, retarget::Distribution& d, float lowest, float highest) {
+  bool done = false;
+  ImGui::PushID(label);
+  ImGui::TextUnformatted(label);
+  if (d.kind == retarget::DistributionKind::Normal) {
+    ImGui::SliderFloat("mean", &d.mean, lowest, highest, "%.2f");
+    done |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::SliderFloat("stddev", &d.stddev, 0.0f, 0.5f * (highest - lowest), "%.2f");
+    done |= ImGui::IsItemDeactivatedAfterEdit();
+  }
+  float range[2] = {d.min, d.max};
+  ImGui::SliderFloat2("min, max", range, lowest, highest, "%.2f");
+  if (ImGui::IsItemDeactivatedAfterEdit()) {
+    d.min = std::min(range[0], range[1]);
+    d.max = std::max(range[0], range[1]);
+    d.mean = std::clamp(d.mean, d.min, d.max);
+    done = true;
+  } else if (ImGui::IsItemActive()) {
+    d.min = range[0];
+    d.max = range[1];
+  }
+  ImGui::PopID();
+  return done;
+}
+
+}  // namespace
+
+void ViewerApp::draw_model_overlay() {
+  const glm::vec2 size = viewport();
+  const glm::vec2 scale = window_pixel_scale();
+  const auto matrices = camera_matrices(camera_.spec(), size.x / std::max(1.0f, size.y));
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const glm::vec3 root = recorder_->chain_root();
+  const auto to_screen = [&](glm::vec3 p, ImVec2& out) { return project(matrices.view_projection, size, scale, p, out); };
+  // Pixels per metre at Model-1, for line widths that shrink with distance.
+  ImVec2 a, b;
+  float pixels_per_metre = 100.0f;
+  if (to_screen(root, a) && to_screen(root + glm::vec3(0.0f, 1.0f, 0.0f), b)) pixels_per_metre = std::abs(a.y - b.y);
+
+  // The motion plane: the reachable disc (and the unreachable core, if any).
+  const auto circle = [&](float radius, ImU32 color, float thickness) {
+    ImVec2 previous;
+    bool have = false;
+    for (int k = 0; k <= 64; ++k) {
+      const float t = 6.2831853f * static_cast<float>(k) / 64.0f;
+      ImVec2 p;
+      const bool ok = to_screen(root + radius * glm::vec3(std::cos(t), std::sin(t), 0.0f), p);
+      if (ok && have) draw->AddLine(previous, p, color, thickness);
+      previous = p;
+      have = ok;
+    }
+  };
+  circle(recorder_->max_reach(), IM_COL32(120, 240, 120, 200), 2.0f);
+  if (recorder_->min_reach() > 0.0f) circle(recorder_->min_reach(), IM_COL32(240, 120, 120, 200), 1.5f);
+
+  // The last recording: samples (grey), vectorized polyline (yellow), cusps (magenta).
+  for (const glm::vec3& p : last_samples_)
+    if (ImVec2 s; to_screen(root + p, s)) draw->AddCircleFilled(s, 2.0f, IM_COL32(200, 200, 200, 180));
+  for (std::size_t i = 1; i < last_polyline_.size(); ++i)
+    if (ImVec2 s0, s1; to_screen(root + last_polyline_[i - 1], s0) && to_screen(root + last_polyline_[i], s1))
+      draw->AddLine(s0, s1, IM_COL32(255, 220, 30, 255), 2.0f);
+  for (std::size_t i = 0; i < last_polyline_.size(); ++i)
+    if (ImVec2 s; to_screen(root + last_polyline_[i], s))
+      draw->AddRectFilled(ImVec2(s.x - 4, s.y - 4), ImVec2(s.x + 4, s.y + 4),
+                          last_cusps_[i] ? IM_COL32(255, 50, 200, 255) : IM_COL32(255, 220, 30, 255));
+  // The recording in progress (white).
+  for (const glm::vec3& p : recorder_->samples())
+    if (ImVec2 s; to_screen(root + p, s)) draw->AddCircleFilled(s, 2.5f, IM_COL32(255, 255, 255, 255));
+
+  // Model-1: its bones and joints.
+  const auto& joints = recorder_->joints();
+  const float bone = std::max(3.0f, 0.08f * pixels_per_metre);
+  for (std::size_t i = 1; i < joints.size(); ++i)
+    if (ImVec2 s0, s1; to_screen(joints[i - 1], s0) && to_screen(joints[i], s1))
+      draw->AddLine(s0, s1, IM_COL32(235, 235, 245, 255), bone);
+  for (const glm::vec3& j : joints)
+    if (ImVec2 s; to_screen(j, s)) draw->AddCircleFilled(s, 0.6f * bone, IM_COL32(60, 120, 230, 255));
+  if (ImVec2 s; to_screen(root + glm::vec3(0.0f, 0.18f, 0.0f), s))
+    draw->AddText(s, IM_COL32(255, 255, 255, 255), "Model-1");
+}
+
+void ViewerApp::draw_hud(const FrameResult& last) {
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Once);
+  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_Once);
+  ImGui::SetNextWindowBgAlpha(0.82f);
+  ImGui::Begin("VectorCrowd");
+
+  const double fps = frame_ms_smoothed_ > 0.0 ? 1000.0 / frame_ms_smoothed_ : 0.0;
+  const VkExtent2D extent = presenter_->extent();
+  ImGui::Text("%.1f fps  %.1f ms   %ux%u %s", fps, frame_ms_smoothed_, extent.width, extent.height,
+              present_mode_name(presenter_->present_mode()).c_str());
+  ImGui::Text("GPU: compute %.2f ms, draw %.2f ms", last.compute_ms, last.render_ms);
+  ImGui::Text("drawn %u of %zu (coarse %u, distant %u), %u capsules", last.visible_characters, characters_.size(),
+              last.coarse_characters, last.distant_characters, last.capsules_drawn);
+  if (scene_.motion.enabled)
+    ImGui::Text("effector error mean %.2g m, max %.2g m; %.1f%% clamped", last.mean_error, last.max_error,
+                100.0 * last.clamped_fraction);
+
+  if (ImGui::CollapsingHeader("Playback", ImGuiTreeNodeFlags_DefaultOpen)) {
+    float time = static_cast<float>(scene_time_);
+    const float span = scene_.motion.enabled ? std::max(1.0f, 2.0f * scene_.motion.curve.duration()) : 10.0f;
+    if (ImGui::SliderFloat("time (s)", &time, 0.0f, std::max(span, time), "%.2f")) {
+      scene_time_ = time;
+      paused_ = true;
+    }
+    ImGui::Checkbox("paused (Space)", &paused_);
+    ImGui::SameLine();
+    if (ImGui::Button("<")) step(-1.0f);
+    ImGui::SameLine();
+    if (ImGui::Button(">")) step(1.0f);
+    ImGui::SliderFloat("speed", &speed_, 0.05f, 8.0f, "%.2fx", ImGuiSliderFlags_Logarithmic);
+  }
+
+  if (ImGui::CollapsingHeader("Crowd", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (scene_.characters.list.empty()) {
+      ImGui::SliderInt("characters", &requested_count_, 1, 100000, "%d", ImGuiSliderFlags_Logarithmic);
+      if (ImGui::IsItemDeactivatedAfterEdit() && requested_count_ != scene_.characters.count) {
+        scene_backup_ = scene_;
+        scene_.characters.count = requested_count_;
+        if (scene_.characters.layout.kind == retarget::LayoutKind::Grid) scene_.characters.layout.columns = 0;
+        pending_rebuild_ = true;
+      }
+    } else {
+      ImGui::Text("%zu characters (placed by the scene's list)", characters_.size());
+    }
+    retarget::Scene edited = scene_;
+    bool done = edit_distribution("scale", edited.characters.scale, 0.1f, 3.0f);
+    for (std::size_t g = 0; g < edited.characters.limbs.size(); ++g) {
+      std::string label = "limb group " + std::to_string(g + 1) + ":";
+      for (const auto& chain : edited.characters.limbs[g].chains) label += " " + chain;
+      done |= edit_distribution(label.c_str(), edited.characters.limbs[g].scale, 0.1f, 3.0f);
+    }
+    if (done) {
+      scene_backup_ = scene_;
+      pending_rebuild_ = true;
+    }
+    scene_.characters.scale = edited.characters.scale;
+    scene_.characters.limbs = edited.characters.limbs;
+  }
+
+  if (scene_.motion.enabled && ImGui::CollapsingHeader("Curve and vectorization", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const auto& curve = scene_.motion.curve;
+    const auto cusps = std::count_if(curve.vertices.begin(), curve.vertices.end(), [](const auto& v) { return v.cusp; });
+    ImGui::TextWrapped("%s", scene_.motion.curve_source.c_str());
+    ImGui::Text("%zu vertices, %d cusps, %.2f s, %s surface", curve.vertices.size(), static_cast<int>(cusps),
+                curve.duration(), curve.surface.kind == retarget::SurfaceKind::Sphere ? "sphere" : "plane");
+    bool edited = false;
+    ImGui::SliderInt("k", &k_, 1, 20);
+    edited |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::SliderFloat("threshold", &threshold_, 0.0f, 1.0f, "%.3f");
+    edited |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::SliderFloat("D (m)", &distance_, 0.001f, 0.2f, "%.4f", ImGuiSliderFlags_Logarithmic);
+    edited |= ImGui::IsItemDeactivatedAfterEdit();
+    if (edited) pending_revectorize_ = true;
+    if (!scene_.motion.samples) ImGui::TextDisabled("(no raw samples: set motion.samples or record one)");
+    if (ImGui::Button("Save curve")) save_curve();
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", options_.record_path.string().c_str());
+  }
+
+  if (ImGui::CollapsingHeader("Overlays", ImGuiTreeNodeFlags_DefaultOpen)) {
+    bool changed = false;
+    changed |= ImGui::Checkbox("stored curve", &show_stored_);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("cusps", &show_cusps_);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("mapped", &show_mapped_);
+    changed |= ImGui::Checkbox("target grids", &show_grids_);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("reach spheres", &show_reach_);
+    if (changed) pending_overlays_ = true;
+    ImGui::TextDisabled(picked_ ? "drawn for the picked character" : "drawn for the scene's overlay characters; click one");
+  }
+
+  if (picked_ && ImGui::CollapsingHeader("Picked character", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const auto& c = characters_[static_cast<std::size_t>(*picked_)];
+    const auto& kind = scene_.characters.kinds[static_cast<std::size_t>(c.kind)];
+    ImGui::Text("#%d  %s  scale %.3f", *picked_, kind.name.c_str(), c.scale);
+    for (std::size_t g = 0; g < scene_.characters.limbs.size(); ++g)
+      ImGui::Text("limb group %zu: x%.3f", g + 1, c.limb_scale[g]);
+    const auto drives = renderer_->motion().drives(c.kind);
+    for (std::size_t d = 0; d < drives.size() && d < picked_ratios_.size(); ++d)
+      ImGui::Text("%s%s: bone-length ratio %.3f", kind.skeleton.chains[static_cast<std::size_t>(drives[d].chain)].name.c_str(),
+                  drives[d].mirrored ? " (mirrored)" : "", picked_ratios_[d]);
+    if (picked_samples_ > 0)
+      ImGui::Text("effector error mean %.2g m, max %.2g m; clamped %.1f%%", picked_error_sum_ / picked_samples_,
+                  picked_error_max_, 100.0 * picked_clamped_ / picked_samples_);
+    if (ImGui::Button("Clear pick (C)")) {
+      picked_.reset();
+      pending_overlays_ = true;
+    }
+  }
+
+  if (ImGui::CollapsingHeader("Record (Fig. 9)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    bool on = record_mode_;
+    if (ImGui::Checkbox("record mode (R)", &on)) enter_record_mode(on);
+    if (record_mode_)
+      ImGui::TextWrapped("Hold the left button on Model-1's plane (inside the green circle) and move; "
+                         "release to vectorize, save and retarget. %zu samples.", recorder_->samples().size());
+  }
+  if (ImGui::CollapsingHeader("Controls")) {
+    ImGui::TextUnformatted(
+        "left drag: orbit     right/middle or shift+left drag: pan\n"
+        "wheel, = -: zoom     arrows: orbit     W A S D: pan\n"
+        "F: frame the crowd   click: pick      C: clear the pick\n"
+        "Space: pause   . ,: step (shift: 10)   [ ]: speed\n"
+        "R: record mode       H: hide the HUD   Esc: quit");
+  }
+  if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
+  ImGui::End();
+}
+
+}  // namespace crowd::engine::viewer

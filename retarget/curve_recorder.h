@@ -1,0 +1,68 @@
+// Recording a curve by hand (paper IV.B, Fig. 9): "the position of mouse directly relate to the
+// position of Model-1 arm terminal … record the movement of the curve. Then this movement can be
+// mapped to Model-2". Model-1 is the standard model a curve names (its skeleton and chain, at
+// the curve's bone lengths), standing with its chain root at a world point and facing +Z. Its
+// motion plane is the chain-root frame's XY plane (z = 0), the plane the arm's hinge bends in.
+//
+// While recording, every target on the plane that the chain can reach moves the effector there
+// (solved by FABRIK from the current pose, the skeleton's limits met) and becomes a sample of
+// the RawCurve; targets out of reach leave the arm where it is and are not recorded. Window-free:
+// the viewer turns the mouse into a point on the plane, tests call drive() directly.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "retarget/curve.h"
+#include "retarget/ik_chain.h"
+#include "retarget/skeleton.h"
+
+namespace crowd::retarget {
+
+class CurveRecorder {
+ public:
+  // Throws InputError when the model's skeleton is not a shipped one, has no such chain, or its
+  // bone count differs from model.bone_lengths.
+  CurveRecorder(const StandardModel& model, glm::vec3 chain_root_world);
+
+  const StandardModel& model() const { return model_; }
+  glm::vec3 chain_root() const { return root_; }  // world
+  glm::vec3 plane_normal() const { return {0.0f, 0.0f, 1.0f}; }  // world (Model-1 faces +Z)
+  float max_reach() const { return max_reach_; }
+  float min_reach() const { return min_reach_; }
+
+  // Whether `world_point` (projected onto the plane) is reachable; if so the effector moves there.
+  bool drive(glm::vec3 world_point);
+  // Model-1's chain joints, world, root to effector (its current pose).
+  const std::vector<glm::vec3>& joints() const { return joints_; }
+
+  // Starts a new recording (the previous samples are dropped).
+  void begin();
+  // While recording: drives toward `world_point` and, when it was reachable and the effector moved
+  // at least kMinStep since the last sample, records it at `seconds` (times must increase).
+  // Returns whether a sample was added.
+  bool sample(glm::vec3 world_point, float seconds);
+  bool recording() const { return recording_; }
+  // The samples so far, chain-root frame (m).
+  const std::vector<glm::vec3>& samples() const { return curve_.points; }
+  // Stops and returns the recording: a 3D open RawCurve in the chain-root frame, times from 0, the
+  // model attached. Fewer than kMinSamples samples: InputError saying so (the recording is dropped).
+  RawCurve end();
+
+  static constexpr float kMinStep = 0.002f;  // m between recorded samples
+  static constexpr std::size_t kMinSamples = 8;
+
+ private:
+  StandardModel model_;
+  glm::vec3 root_;
+  ChainRig rig_;
+  float max_reach_ = 0.0f, min_reach_ = 0.0f;
+  std::vector<glm::vec3> local_;   // chain-root frame pose
+  std::vector<glm::vec3> joints_;  // world pose
+  bool recording_ = false;
+  float first_time_ = 0.0f;
+  RawCurve curve_;
+};
+
+}  // namespace crowd::retarget

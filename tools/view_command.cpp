@@ -1,0 +1,125 @@
+// `crowd view [SCENE]`: the real-time viewer (engine/viewer/). Options are validated before a
+// window opens; with --frames N it stops by itself after N presented frames, and --screenshot
+// saves the last one as presented (read back from the swapchain), so it runs under xvfb-run in
+// tests. --script replays input events (engine/viewer/input_script.h) through the same code
+// path as a real mouse and keyboard.
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "engine/viewer/input_script.h"
+#include "engine/viewer/swapchain.h"
+#include "engine/viewer/viewer_app.h"
+#include "engine/viewer/window.h"
+#include "retarget/input_error.h"
+#include "retarget/scene.h"
+#include "tools/commands.h"
+#include "tools/frame_range.h"
+#include "tools/gpu_session.h"
+
+namespace crowd::tools {
+namespace {
+
+struct ViewCli {
+  std::string scene;
+  std::string present_mode = "fifo";
+  std::string size;
+  std::optional<int> frames;
+  std::string screenshot;
+  std::string script;
+  std::string record_to = "recorded_curve.json";
+  std::optional<int> characters;
+  bool no_hud = false;
+  bool verbose = false;
+  GpuOptions gpu;
+};
+
+int run_view(const ViewCli& cli) {
+  // Everything that can be wrong with the input, before a window opens.
+  retarget::Scene scene = cli.scene.empty() ? retarget::builtin_scene("default") : retarget::load_scene(cli.scene);
+  engine::viewer::ViewerOptions options;
+  options.present_mode = engine::viewer::parse_present_mode(cli.present_mode);
+  int width = scene.render.width, height = scene.render.height;
+  if (!cli.size.empty()) {
+    const auto size = parse_image_size(cli.size, "--size");
+    width = size.width;
+    height = size.height;
+  }
+  if (cli.frames) {
+    if (*cli.frames < 1) throw retarget::InputError("--frames " + std::to_string(*cli.frames) + ": expected at least 1");
+    options.frames = *cli.frames;
+  }
+  if (!cli.screenshot.empty()) {
+    if (!cli.frames) throw retarget::InputError("--screenshot needs --frames N: the screenshot is of the last frame");
+    if (!cli.screenshot.ends_with(".png")) throw retarget::InputError("--screenshot " + cli.screenshot + ": expected a .png file");
+    const auto folder = std::filesystem::absolute(cli.screenshot).parent_path();
+    if (!std::filesystem::is_directory(folder))
+      throw retarget::InputError("--screenshot " + cli.screenshot + ": folder " + folder.string() + " does not exist");
+    options.screenshot = cli.screenshot;
+  }
+  if (!cli.script.empty()) options.script = engine::viewer::load_input_script(cli.script);
+  if (!cli.record_to.ends_with(".json"))
+    throw retarget::InputError("--record-to " + cli.record_to + ": expected a .json file (a VectorCurve)");
+  options.record_path = cli.record_to;
+  if (cli.characters) {
+    if (*cli.characters < 1 || *cli.characters > retarget::kMaxCharacters)
+      throw retarget::InputError("--characters " + std::to_string(*cli.characters) + ": expected 1 … " +
+                                 std::to_string(retarget::kMaxCharacters));
+    if (!scene.characters.list.empty())
+      throw retarget::InputError("--characters: this scene places its characters in characters.list; edit the list instead");
+    scene.characters.count = *cli.characters;
+    std::erase_if(scene.overlays.characters, [&](int c) { return c >= *cli.characters; });
+    if (scene.overlays.characters.empty()) scene.overlays.stored_curve = false;
+  }
+  options.hud = !cli.no_hud;
+  options.fixed_step = cli.frames.has_value() || !cli.script.empty();
+  options.verbose = cli.verbose;
+
+  auto log = std::make_shared<engine::ValidationLog>();
+  engine::viewer::ViewerReport report;
+  {
+    engine::viewer::Window window("VectorCrowd — " + scene.name, width, height);
+    engine::ContextOptions context_options;
+    context_options.validation = cli.gpu.validate;
+    context_options.device_filter = cli.gpu.device;
+    context_options.validation_log = log;
+    context_options.instance_extensions = engine::viewer::Window::required_instance_extensions();
+    context_options.swapchain = true;
+    engine::Context context(engine::options_from_environment(context_options));
+    engine::viewer::ViewerApp app(context, window, std::move(scene), options);
+    report = app.run();
+  }
+  std::printf("viewer: %d frames, %u characters, %.1f ms per frame (%.1f fps), GPU compute %.2f ms, draw %.2f ms\n",
+              report.frames_presented, report.characters, report.mean_frame_ms,
+              report.mean_frame_ms > 0.0 ? 1000.0 / report.mean_frame_ms : 0.0, report.mean_compute_ms,
+              report.mean_render_ms);
+  std::printf("viewer: %d swapchain rebuild(s), %d crowd rebuild(s), %d recording(s) saved%s\n",
+              report.swapchain_rebuilds, report.crowd_rebuilds, report.recordings_saved,
+              report.picked ? (", picked character " + std::to_string(*report.picked)).c_str() : "");
+  if (options.screenshot) std::printf("viewer: screenshot %s\n", options.screenshot->string().c_str());
+  return validation_verdict(*log);
+}
+
+}  // namespace
+
+Command add_view_command(CLI::App& app) {
+  auto cli = std::make_shared<ViewCli>();
+  CLI::App* command = app.add_subcommand("view", "Open the real-time viewer: orbit the crowd, edit it live, record a curve with the mouse (R)");
+  command->add_option("scene", cli->scene, "Scene file (default: the built-in default scene)");
+  command->add_option("--present-mode", cli->present_mode, "fifo (vsync) | mailbox | immediate | fifo-relaxed")->capture_default_str();
+  command->add_option("--size", cli->size, "Window size WxH (default: the scene's render size)");
+  command->add_option("--frames", cli->frames, "Close after N presented frames (playback then steps 1/fps per frame)");
+  command->add_option("--screenshot", cli->screenshot, "Save the last presented frame (needs --frames) as this PNG");
+  command->add_option("--script", cli->script, "Replay input events from this file (format: engine/viewer/input_script.h, README)");
+  command->add_option("--record-to", cli->record_to, "Where a recorded (or saved) curve is written")->capture_default_str();
+  command->add_option("--characters", cli->characters, "Override the scene's character count");
+  command->add_flag("--no-hud", cli->no_hud, "Hide the HUD (and Model-1's drawing)");
+  command->add_flag("--verbose", cli->verbose, "Report crowd rebuilds on stderr");
+  add_gpu_options(*command, cli->gpu);
+  command->footer("Controls: left drag orbit, right/middle or shift+left drag pan, wheel zoom, F frame the crowd, "
+                  "click pick, Space pause, . and , step, [ and ] speed, R record mode, H hide the HUD, Esc quit.");
+  return {command, [cli] { return run_view(*cli); }};
+}
+
+}  // namespace crowd::tools

@@ -3,18 +3,20 @@
 #include <cmath>
 
 #include "retarget/ik_fabrik.h"
+#include "retarget/ik_two_bone.h"
 #include "retarget/input_error.h"
 #include "retarget/reach.h"
 
 namespace crowd::retarget {
 namespace {
 
-ChainRig model_rig(const StandardModel& model) {
+ChainRig model_rig(const StandardModel& model, glm::vec3& pole) {
   const auto skeleton = builtin_skeleton(model.skeleton);
   if (!skeleton) throw InputError("recording: the curve's standard model \"" + model.skeleton + "\" is not a shipped skeleton");
   const Chain* chain = skeleton->find_chain(model.chain);
   if (!chain) throw InputError("recording: skeleton \"" + model.skeleton + "\" has no chain \"" + model.chain + "\"");
   ChainRig rig = make_chain_rig(*skeleton, *chain);
+  pole = chain->pole.value_or(glm::vec3(0.0f, 0.0f, 1.0f));
   if (model.bone_lengths.size() != rig.lengths.size())
     throw InputError("recording: the curve's model has " + std::to_string(model.bone_lengths.size()) +
                      " bone lengths but chain \"" + model.chain + "\" has " + std::to_string(rig.lengths.size()) + " bones");
@@ -28,7 +30,7 @@ ChainRig model_rig(const StandardModel& model) {
 }  // namespace
 
 CurveRecorder::CurveRecorder(const StandardModel& model, glm::vec3 chain_root_world)
-    : model_(model), root_(chain_root_world), rig_(model_rig(model)) {
+    : model_(model), root_(chain_root_world), rig_(model_rig(model, pole_)) {
   const ReachLimits reach = chain_reach(rig_.lengths);
   max_reach_ = reach.max_reach;
   min_reach_ = reach.min_reach;
@@ -44,14 +46,34 @@ bool CurveRecorder::drive(glm::vec3 world_point) {
   const float distance = glm::length(target);
   // A hair inside the reach: a fully stretched target is reachable only up to rounding.
   if (distance > max_reach_ * 0.999f || distance < min_reach_ * 1.001f) return false;
-  IkOptions options;
-  options.tolerance = 1e-5f;
-  options.max_iterations = 64;
-  std::vector<glm::vec3> solved = local_;
-  solve_fabrik(rig_.view(), target, options, solved);
+  solve(target);
+  return true;
+}
+
+void CurveRecorder::solve(glm::vec3 target) {
+  // From the rest pose every time, so that a pose never depends on the mouse's history: the
+  // analytic two-bone solve (bending toward the chain's pole) for two bones, else FABRIK with
+  // the skeleton's limits.
+  std::vector<glm::vec3> solved;
+  for (const glm::vec3& p : rig_.rest_positions) solved.push_back(p - rig_.rest_positions.front());
+  if (rig_.lengths.size() == 2) {
+    TwoBoneOptions options;
+    options.pole = pole_;
+    solve_two_bone(solved, rig_.lengths, target, options);
+  } else {
+    IkOptions options;
+    options.tolerance = 1e-5f;
+    options.max_iterations = 64;
+    solve_fabrik(rig_.view(), target, options, solved);
+  }
   local_ = solved;
   for (std::size_t i = 0; i < local_.size(); ++i) joints_[i] = root_ + local_[i];
-  return true;
+}
+
+void CurveRecorder::follow(glm::vec3 chain_local_target) {
+  glm::vec3 target = chain_local_target;
+  clamp_to_reach(target, chain_reach(rig_.lengths));
+  solve(target);
 }
 
 void CurveRecorder::begin() {

@@ -5,7 +5,8 @@
 // motion plane is the chain-root frame's XY plane (z = 0), the plane the arm's hinge bends in.
 //
 // While recording, every target on the plane that the chain can reach moves the effector there
-// (solved by FABRIK from the current pose, the skeleton's limits met) and becomes a sample of
+// (solved from the rest pose: two-bone IK toward the chain's pole for a two-bone chain, else
+// FABRIK with the skeleton's limits) and becomes a sample of
 // the RawCurve; targets out of reach leave the arm where it is and are not recorded. Window-free:
 // the viewer turns the mouse into a point on the plane, tests call drive() directly.
 #pragma once
@@ -34,6 +35,9 @@ class CurveRecorder {
 
   // Whether `world_point` (projected onto the plane) is reachable; if so the effector moves there.
   bool drive(glm::vec3 world_point);
+  // Poses Model-1 for a target in its chain-root frame, off the plane too (to play a stored
+  // curve back); out-of-reach targets are clamped to the reach. Not recorded.
+  void follow(glm::vec3 chain_local_target);
   // Model-1's chain joints, world, root to effector (its current pose).
   const std::vector<glm::vec3>& joints() const { return joints_; }
 
@@ -54,8 +58,11 @@ class CurveRecorder {
   static constexpr std::size_t kMinSamples = 8;
 
  private:
+  void solve(glm::vec3 chain_local_target);
+
   StandardModel model_;
   glm::vec3 root_;
+  glm::vec3 pole_{0.0f, 0.0f, 1.0f};  // before rig_: its initializer sets it
   ChainRig rig_;
   float max_reach_ = 0.0f, min_reach_ = 0.0f;
   std::vector<glm::vec3> local_;   // chain-root frame pose

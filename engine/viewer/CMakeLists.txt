@@ -9,6 +9,7 @@ add_library(crowd_viewer STATIC
   orbit_camera.cpp
   picking.cpp
   presenter.cpp
+  record_layout.cpp
   swapchain.cpp
   viewer_app.cpp
   viewer_hud.cpp

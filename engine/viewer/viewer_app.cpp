@@ -9,6 +9,8 @@
 #include "engine/atomic_file.h"
 #include "engine/png_file.h"
 #include "engine/viewer/picking.h"
+#include "engine/viewer/record_layout.h"
+#include "retarget/curve_sampling.h"
 #include "retarget/input_error.h"
 #include "retarget/vector_curve.h"
 
@@ -182,26 +184,16 @@ void ViewerApp::enter_record_mode(bool on) {
     camera_before_record_.reset();
     return;
   }
-  // Model-1 stands left of the crowd's front row, its motion plane facing the crowd's camera.
-  float min_x = 0.0f, max_z = 0.0f;
-  for (const auto& c : characters_) {
-    min_x = std::min(min_x, c.position.x);
-    max_z = std::max(max_z, c.position.z);
-  }
+  const RecordLayout layout = record_layout(characters_, camera_.spec());
   try {
-    recorder_ = std::make_unique<retarget::CurveRecorder>(scene_.motion.curve.model,
-                                                          glm::vec3(min_x - 1.5f, 1.4f, max_z + 1.0f));
+    recorder_ = std::make_unique<retarget::CurveRecorder>(scene_.motion.curve.model, layout.model_root);
   } catch (const retarget::InputError& error) {
     status_ = error.what();
     record_mode_ = false;
     return;
   }
   camera_before_record_ = camera_;
-  retarget::CameraSpec view = camera_.spec();
-  const glm::vec3 root = recorder_->chain_root();
-  view.target = root + glm::vec3(0.6f, -0.3f, 0.0f);
-  view.position = view.target + glm::vec3(0.9f, 0.5f, 3.2f);
-  camera_ = OrbitCamera(view);
+  camera_ = OrbitCamera(layout.camera);
   status_ = "record mode: hold the left button on Model-1's plane and move; release to store the curve";
 }
 
@@ -404,14 +396,19 @@ ViewerReport ViewerApp::run() {
       events.push_back(options_.script[next_event++].event);
     mouse_.wheel = 0.0f;
     for (const InputEvent& e : events) apply(e);
-    if (record_mode_ && recorder_ && recorder_->recording()) record_sample();
+    if (record_mode_ && recorder_ && recorder_->recording()) {
+      record_sample();
+    } else if (record_mode_ && recorder_ && scene_.motion.curve.model.skeleton == recorder_->model().skeleton) {
+      // Between recordings Model-1 plays the curve the crowd follows, at the crowd's clock.
+      recorder_->follow(retarget::sample_vector_curve(scene_.motion.curve, static_cast<float>(scene_time_),
+                                                      scene_.motion.playback));
+    }
     if (pending_rebuild_) continue;  // a recording just ended: take it up before drawing
 
     const auto now = std::chrono::steady_clock::now();
     const double wall_ms = std::chrono::duration<double, std::milli>(now - last_frame_time_).count();
     last_frame_time_ = now;
     const double dt = options_.fixed_step ? 1.0 / scene_.render.fps : std::min(0.1, wall_ms / 1000.0);
-    if (!paused_) scene_time_ += dt * speed_;
 
     const auto frame = presenter_->begin_frame();
     if (!frame) {
@@ -435,7 +432,8 @@ ViewerReport ViewerApp::run() {
       if (hud_) hud_->set_image_count(presenter_->image_count());
     }
     renderer_->set_camera(camera_.spec());
-    renderer_->record_frame(frame->cmd, static_cast<float>(scene_time_), frame->slot);
+    last_frame_seconds_ = static_cast<float>(scene_time_);
+    renderer_->record_frame(frame->cmd, last_frame_seconds_, frame->slot);
     slot_valid_[frame->slot] = true;
     presenter_->blit(*frame, renderer_->target().color_image(), renderer_->target().extent());
     presenter_->begin_overlay_pass(*frame);
@@ -449,6 +447,8 @@ ViewerReport ViewerApp::run() {
     const bool capture = options_.screenshot && options_.frames && presented_ + 1 == *options_.frames;
     presenter_->end_frame(*frame, capture);
     ++presented_;
+    // The first frame shows time 0, frame i time i / fps under a fixed step: like `crowd render`.
+    if (!paused_) scene_time_ += dt * speed_;
     if (capture) {
       const RgbaImage image = presenter_->captured();
       write_png(*options_.screenshot, image.width, image.height, image.pixels);
@@ -459,6 +459,7 @@ ViewerReport ViewerApp::run() {
   report_.frames_presented = presented_;
   report_.swapchain_rebuilds = presenter_->rebuilds();
   report_.characters = static_cast<std::uint32_t>(characters_.size());
+  report_.curve_source = scene_.motion.curve_source;
   if (timed_frames_ > 0) {
     report_.mean_frame_ms = wall_sum_ / timed_frames_;
     report_.mean_compute_ms = compute_sum_ / timed_frames_;

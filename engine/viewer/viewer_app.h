@@ -57,6 +57,7 @@ struct ViewerReport {
   int crowd_rebuilds = 0;
   std::optional<int> picked;
   std::uint32_t characters = 0;
+  std::string curve_source;  // the curve driving the crowd at the end (a recording's file)
 };
 
 class ViewerApp {
@@ -68,6 +69,13 @@ class ViewerApp {
 
   // Runs until the window closes, Escape, or options.frames frames were presented.
   ViewerReport run();
+
+  // For tests, after run(): the scene as edited, its crowd, the renderer and the scene time of
+  // the last frame drawn.
+  const retarget::Scene& scene() const { return scene_; }
+  std::span<const retarget::Character> characters() const { return characters_; }
+  const CrowdRenderer& renderer() const { return *renderer_; }
+  float last_frame_seconds() const { return last_frame_seconds_; }
 
  private:
   struct Mouse {
@@ -125,6 +133,7 @@ class ViewerApp {
 
   // Playback.
   double scene_time_ = 0.0;
+  float last_frame_seconds_ = 0.0f;
   float speed_ = 1.0f;
   bool paused_ = false;
   int presented_ = 0;

@@ -108,19 +108,20 @@ void ViewerApp::draw_model_overlay() {
 
 void ViewerApp::draw_hud(const FrameResult& last) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Once);
-  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_Once);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(330, 0), ImVec2(330, 100000));
   ImGui::SetNextWindowBgAlpha(0.82f);
-  ImGui::Begin("VectorCrowd");
+  ImGui::Begin("VectorCrowd", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
 
   const double fps = frame_ms_smoothed_ > 0.0 ? 1000.0 / frame_ms_smoothed_ : 0.0;
   const VkExtent2D extent = presenter_->extent();
   ImGui::Text("%.1f fps  %.1f ms   %ux%u %s", fps, frame_ms_smoothed_, extent.width, extent.height,
               present_mode_name(presenter_->present_mode()).c_str());
   ImGui::Text("GPU: compute %.2f ms, draw %.2f ms", last.compute_ms, last.render_ms);
-  ImGui::Text("drawn %u of %zu (coarse %u, distant %u), %u capsules", last.visible_characters, characters_.size(),
-              last.coarse_characters, last.distant_characters, last.capsules_drawn);
+  ImGui::Text("%u of %zu drawn (%u coarse, %u distant)", last.visible_characters, characters_.size(),
+              last.coarse_characters, last.distant_characters);
+  ImGui::Text("%u capsules", last.capsules_drawn);
   if (scene_.motion.enabled)
-    ImGui::Text("effector error mean %.2g m, max %.2g m; %.1f%% clamped", last.mean_error, last.max_error,
+    ImGui::Text("effector error %.2g m mean, %.2g max; %.1f%% clamped", last.mean_error, last.max_error,
                 100.0 * last.clamped_fraction);
 
   if (ImGui::CollapsingHeader("Playback", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -138,7 +139,7 @@ void ViewerApp::draw_hud(const FrameResult& last) {
     ImGui::SliderFloat("speed", &speed_, 0.05f, 8.0f, "%.2fx", ImGuiSliderFlags_Logarithmic);
   }
 
-  if (ImGui::CollapsingHeader("Crowd", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (ImGui::CollapsingHeader("Crowd")) {
     if (scene_.characters.list.empty()) {
       ImGui::SliderInt("characters", &requested_count_, 1, 100000, "%d", ImGuiSliderFlags_Logarithmic);
       if (ImGui::IsItemDeactivatedAfterEdit() && requested_count_ != scene_.characters.count) {
@@ -165,7 +166,7 @@ void ViewerApp::draw_hud(const FrameResult& last) {
     scene_.characters.limbs = edited.characters.limbs;
   }
 
-  if (scene_.motion.enabled && ImGui::CollapsingHeader("Curve and vectorization", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (scene_.motion.enabled && ImGui::CollapsingHeader("Curve and vectorization")) {
     const auto& curve = scene_.motion.curve;
     const auto cusps = std::count_if(curve.vertices.begin(), curve.vertices.end(), [](const auto& v) { return v.cusp; });
     ImGui::TextWrapped("%s", scene_.motion.curve_source.c_str());
@@ -185,7 +186,7 @@ void ViewerApp::draw_hud(const FrameResult& last) {
     ImGui::TextDisabled("%s", options_.record_path.string().c_str());
   }
 
-  if (ImGui::CollapsingHeader("Overlays", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (ImGui::CollapsingHeader("Overlays")) {
     bool changed = false;
     changed |= ImGui::Checkbox("stored curve", &show_stored_);
     ImGui::SameLine();

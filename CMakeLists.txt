@@ -16,6 +16,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# The viewer (engine/viewer): window and HUD.
+find_package(glfw3 3.3 REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_program(SPIRV_VAL spirv-val REQUIRED)
 
 # Warnings for our own code only (third-party headers are included as SYSTEM by their targets).

@@ -79,7 +79,11 @@ MotionSpec read_motion(const JsonField& field, const fs::path& scene_path) {
     const std::string csv = read_scene_file(*samples, scene_path, "samples file", motion.samples_source);
     CurveCsvOptions options;
     options.closed = motion.curve.closed;
-    motion.samples = parse_curve_csv(csv, motion.samples_source, options);
+    try {
+      motion.samples = parse_curve_csv(csv, motion.samples_source, options);
+    } catch (const InputError& e) {
+      samples->fail(e.what());  // the scene's field, then the CSV's own file and line
+    }
     motion.samples->model = motion.curve.model;
   }
   const auto surface = field.member("surface");

@@ -1,7 +1,6 @@
 # The real-time viewer (`crowd view`): the only code that touches GLFW and Dear ImGui
 # (DESIGN.md). Dear ImGui comes from Debian's libimgui-dev, with its GLFW and Vulkan backends.
-find_package(glfw3 3.3 REQUIRED)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# glfw and PkgConfig::IMGUI are found in the top-level CMakeLists.txt.
 
 add_library(crowd_viewer STATIC
   hud_backend.cpp

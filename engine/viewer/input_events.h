@@ -5,7 +5,7 @@
 
 namespace crowd::engine::viewer {
 
-enum class InputKind { Move, Press, Release, Scroll, Key, Resize };
+enum class InputKind { Move, PlaneMove, Press, Release, Scroll, Key, Resize };
 
 // Mouse buttons as GLFW numbers them.
 inline constexpr int kMouseLeft = 0;
@@ -14,7 +14,8 @@ inline constexpr int kMouseMiddle = 2;
 
 struct InputEvent {
   InputKind kind = InputKind::Move;
-  glm::vec2 position{0.0f};  // Move: window pixels, origin top left
+  glm::vec2 position{0.0f};  // Move: window pixels, origin top left; PlaneMove: metres on
+                             // Model-1's motion plane (its chain-root frame's x, y)
   int button = kMouseLeft;   // Press, Release
   float scroll = 0.0f;       // Scroll: wheel steps, positive away from the user (zoom in)
   int key = 0;               // Key: a GLFW key code (a press; the viewer acts on presses)

@@ -88,6 +88,10 @@ std::vector<ScriptedEvent> parse_input_script(std::string_view text, const std::
       expect_arguments(2, 2, "move X Y");
       e.kind = InputKind::Move;
       e.position = {number<float>(line, w[2], "a pixel x"), number<float>(line, w[3], "a pixel y")};
+    } else if (kind == "plane") {
+      expect_arguments(2, 2, "plane X Y");
+      e.kind = InputKind::PlaneMove;
+      e.position = {number<float>(line, w[2], "metres x"), number<float>(line, w[3], "metres y")};
     } else if (kind == "press" || kind == "release") {
       expect_arguments(1, 2, "press|release left|right|middle [shift]");
       e.kind = kind == "press" ? InputKind::Press : InputKind::Release;
@@ -117,7 +121,7 @@ std::vector<ScriptedEvent> parse_input_script(std::string_view text, const std::
       if (e.width < 1 || e.height < 1 || e.width > 16384 || e.height > 16384)
         line.fail("expected a size in 1 … 16384 pixels, got " + w[2] + " x " + w[3]);
     } else {
-      line.fail("unknown event \"" + kind + "\" (move, press, release, scroll, key or resize)");
+      line.fail("unknown event \"" + kind + "\" (move, plane, press, release, scroll, key or resize)");
     }
     events.push_back(scripted);
   }

@@ -2,6 +2,9 @@
 //
 //   # comment                   (blank lines and comments are skipped)
 //   FRAME move X Y              cursor to window pixel (X, Y), origin top left
+//   FRAME plane X Y             record mode: cursor to where the point (X, Y) m of Model-1's
+//                               motion plane (its chain-root frame) appears, whatever the
+//                               window's size; ignored outside record mode
 //   FRAME press left|right|middle [shift]
 //   FRAME release left|right|middle
 //   FRAME scroll STEPS          wheel steps, positive zooms in

@@ -8,20 +8,35 @@
 namespace crowd::engine::viewer {
 
 std::optional<float> ray_capsule_hit(const Ray& ray, glm::vec3 a, glm::vec3 b, float radius) {
-  // Closest points of the line o + t·d (t ≥ 0) and the segment a + s·(b − a), s in [0, 1].
-  const glm::vec3 u = ray.direction, v = b - a, w = ray.origin - a;
-  const float uv = glm::dot(u, v), vv = glm::dot(v, v), uw = glm::dot(u, w), vw = glm::dot(v, w);
-  const float denominator = vv - uv * uv;  // |u| = 1
-  float s = vv > 1e-12f ? std::clamp(denominator > 1e-9f ? (vw - uv * uw) / denominator : 0.0f, 0.0f, 1.0f) : 0.0f;
-  float t = std::max(0.0f, glm::dot(a + s * v - ray.origin, u));
-  // Re-project s for that t (the clamp of s may have moved the closest point).
-  if (vv > 1e-12f) s = std::clamp(glm::dot(ray.origin + t * u - a, v) / vv, 0.0f, 1.0f);
-  const glm::vec3 on_segment = a + s * v;
-  t = std::max(0.0f, glm::dot(on_segment - ray.origin, u));
-  const float distance = glm::length(ray.origin + t * u - on_segment);
-  if (distance > radius) return std::nullopt;
-  // Back from the closest approach to where the ray enters the sphere at that segment point.
-  return std::max(0.0f, t - std::sqrt(std::max(0.0f, radius * radius - distance * distance)));
+  // The capsule is the union of a finite cylinder and two spheres: the ray enters it where it
+  // first enters any of them (it starts outside; inside counts as a hit at 0).
+  const glm::vec3 ba = b - a, oa = ray.origin - a;
+  const float baba = glm::dot(ba, ba);
+  const float s = baba > 0.0f ? std::clamp(glm::dot(oa, ba) / baba, 0.0f, 1.0f) : 0.0f;
+  if (glm::length(oa - s * ba) <= radius) return 0.0f;
+  float best = INFINITY;
+  const float bard = glm::dot(ba, ray.direction), baoa = glm::dot(ba, oa);
+  const float qa = baba - bard * bard;  // 0 when the ray runs along the axis: then only caps
+  if (qa > 1e-9f * std::max(baba, 1e-12f)) {
+    const float qb = baba * glm::dot(ray.direction, oa) - baoa * bard;
+    const float qc = baba * glm::dot(oa, oa) - baoa * baoa - radius * radius * baba;
+    const float h = qb * qb - qa * qc;
+    if (h >= 0.0f) {
+      const float t = (-qb - std::sqrt(h)) / qa;
+      const float y = baoa + t * bard;
+      if (t >= 0.0f && y > 0.0f && y < baba) best = t;
+    }
+  }
+  for (const glm::vec3 center : {a, b}) {
+    const glm::vec3 oc = ray.origin - center;
+    const float hb = glm::dot(ray.direction, oc);
+    const float h = hb * hb - (glm::dot(oc, oc) - radius * radius);
+    if (h < 0.0f) continue;
+    const float t = -hb - std::sqrt(h);
+    if (t >= 0.0f) best = std::min(best, t);
+  }
+  if (best == INFINITY) return std::nullopt;
+  return best;
 }
 
 std::optional<int> pick_character(const Ray& ray, const retarget::Scene& scene,

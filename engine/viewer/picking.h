@@ -13,8 +13,8 @@
 
 namespace crowd::engine::viewer {
 
-// Distance along `ray` to where it first enters the capsule (segment a–b, radius r), or nullopt.
-// Conservative at the caps: the closest approach of the ray to the segment decides.
+// Distance along `ray` (unit direction) to where it first enters the capsule of segment a–b and
+// `radius`, exactly (cylinder and both spherical caps); 0 from inside; nullopt when it misses.
 std::optional<float> ray_capsule_hit(const Ray& ray, glm::vec3 a, glm::vec3 b, float radius);
 
 // The index of the nearest character hit. `joints_world` holds every character's joints

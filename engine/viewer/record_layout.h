@@ -1,6 +1,7 @@
-// Where record mode puts Model-1 and the camera: Model-1's chain root 1.5 m left of the crowd's
-// leftmost root and 1 m in front of its front row, at shoulder height (1.4 m); the camera looks
-// at its motion plane (the XY plane through the root) nearly square on, the crowd behind it.
+// Where record mode puts Model-1 and the camera: Model-1's chain root 1.5 m right of the crowd's
+// rightmost root and 1 m in front of its front row, at shoulder height (1.4 m); the camera looks
+// at its motion plane (the XY plane through the root) nearly square on, Model-1 right of the
+// view's centre (clear of the HUD) and the crowd beside it.
 // Shared by the viewer and its tests, which script mouse paths in pixels of this view.
 #pragma once
 #include <span>

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "engine/atomic_file.h"
+#include "engine/camera.h"
 #include "engine/png_file.h"
 #include "engine/viewer/picking.h"
 #include "engine/viewer/record_layout.h"
@@ -243,6 +244,16 @@ glm::vec2 ViewerApp::window_pixel_scale() const {
 void ViewerApp::apply(const InputEvent& event) {
   switch (event.kind) {
     case InputKind::Move: on_move(event.position); break;
+    case InputKind::PlaneMove:
+      if (record_mode_ && recorder_) {
+        // The same path as a real mouse: to the pixel where the plane point appears.
+        const glm::vec2 size = viewport();
+        const auto m = camera_matrices(camera_.spec(), size.x / std::max(1.0f, size.y));
+        const glm::vec4 clip = m.view_projection *
+                               glm::vec4(recorder_->chain_root() + glm::vec3(event.position, 0.0f), 1.0f);
+        if (clip.w > 0.0f) on_move((0.5f * glm::vec2(clip) / clip.w + 0.5f) * size / window_pixel_scale());
+      }
+      break;
     case InputKind::Press: on_press(event); break;
     case InputKind::Release: on_release(event); break;
     case InputKind::Scroll:

@@ -102,7 +102,7 @@ void ViewerApp::draw_model_overlay() {
       draw->AddLine(s0, s1, IM_COL32(235, 235, 245, 255), bone);
   for (const glm::vec3& j : joints)
     if (ImVec2 s; to_screen(j, s)) draw->AddCircleFilled(s, 0.6f * bone, IM_COL32(60, 120, 230, 255));
-  if (ImVec2 s; to_screen(root + glm::vec3(0.0f, 0.18f, 0.0f), s))
+  if (ImVec2 s; to_screen(root + glm::vec3(-0.12f, recorder_->max_reach() + 0.12f, 0.0f), s))
     draw->AddText(s, IM_COL32(255, 255, 255, 255), "Model-1");
 }
 

@@ -7,6 +7,7 @@ add_executable(crowd_engine_tests
   file_output_test.cpp
   golden_image_test.cpp
   image_compare.cpp
+  overlay_lines_test.cpp
   validation_gate_test.cpp)
 target_include_directories(crowd_engine_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(crowd_engine_tests PRIVATE CROWD_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"

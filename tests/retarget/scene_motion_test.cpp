@@ -242,8 +242,12 @@ TEST_F(SceneMotion, EveryBadMotionValueIsRejected) {
       {R"("playback": "loop")", "motion: missing required field \"curve\""},
       {R"("curve": 3)", "motion.curve: expected a string, got 3"},
       {R"("curve": "wave.json", "speeds": 1)",
-       "motion.speeds: unknown field; allowed fields: curve, playback, surface, grid, ratio, solver, iterations, "
-       "tolerance, phase_s, speed"},
+       "motion.speeds: unknown field; allowed fields: curve, samples, playback, surface, grid, ratio, solver, "
+       "iterations, tolerance, phase_s, speed"},
+      {R"("curve": "wave.json", "samples": "wave.json")",
+       "motion.samples: expected the raw samples as a curve CSV (.csv), got \"wave.json\""},
+      {R"("curve": "wave.json", "samples": "absent.csv")", "motion.samples: "},
+      {R"("curve": "wave.json", "samples": "two.csv")", "two.csv:3: "},
       {R"("curve": "wave.json", "solver": "ccd")",
        "motion.solver: expected \"auto\" (two-bone for two bones, else FABRIK) or \"fabrik\", got \"ccd\""},
       {R"("curve": "wave.json", "surface": "cylinder")",
@@ -261,6 +265,7 @@ TEST_F(SceneMotion, EveryBadMotionValueIsRejected) {
       {R"("curve": "wave.json", "phase_s": {"min": 2, "max": 1})",
        "motion.phase_s: expected min <= max, got min 2 and max 1"},
   };
+  write("two.csv", "x,y\n0,0\n1,oops\n");
   for (const auto& [motion, message] : cases) {
     const fs::path scene = write("s.json", scene_with_motion(motion));
     EXPECT_THAT(scene_file_error(scene), AllOf(StartsWith(scene.string() + ":"), HasSubstr(message))) << motion;
@@ -280,10 +285,28 @@ TEST_F(SceneMotion, BadPlaybackAndRatioNameTheFileLineAndColumn) {
                                              HasSubstr("expected \"total\" or \"mean-bone\", got \"median\"")));
 }
 
+// motion.samples: the raw samples the curve was made from, read as a curve CSV, closed like the
+// curve and carrying its standard model, so that the viewer can vectorize them again.
+TEST_F(SceneMotion, SamplesAreReadClosedLikeTheCurveWithItsModel) {
+  write("wave.json", hand_wave_text());
+  write("raw.csv", "x,y,z,t\n0.1,0,0,0\n0,0.1,0,0.1\n-0.1,0,0,0.2\n0,-0.1,0,0.3\n");
+  const Scene scene = load_scene(write("s.json", scene_with_motion(R"("curve": "wave.json", "samples": "raw.csv")")));
+  ASSERT_TRUE(scene.motion.samples);
+  EXPECT_EQ(scene.motion.samples->points.size(), 4u);
+  EXPECT_EQ(scene.motion.samples->dimension, 3);
+  EXPECT_EQ(scene.motion.samples->closed, scene.motion.curve.closed);
+  EXPECT_EQ(scene.motion.samples->model.bone_lengths, scene.motion.curve.model.bone_lengths);
+  EXPECT_EQ(scene.motion.samples_source, (dir_ / "raw.csv").lexically_normal().string());
+  EXPECT_FALSE(load_scene(write("n.json", scene_with_motion(R"("curve": "wave.json")"))).motion.samples);
+}
+
 TEST(SceneMotionBuiltin, TheDefaultSceneReadsItsShippedCurve) {
   const Scene scene = builtin_scene("default");
   ASSERT_TRUE(scene.motion.enabled);
   EXPECT_EQ(scene.motion.curve_source, "builtin:curves/hand_wave.json");
+  ASSERT_TRUE(scene.motion.samples) << "the default scene names the samples its curve was made from";
+  EXPECT_EQ(scene.motion.samples_source, "builtin:curves/hand_wave_3d.csv");
+  EXPECT_TRUE(scene.motion.samples->closed);
   const VectorCurve stored = parse_vector_curve_json(hand_wave_text(), "hand_wave.json");
   ASSERT_EQ(scene.motion.curve.vertices.size(), stored.vertices.size());
   for (std::size_t v = 0; v < stored.vertices.size(); ++v)
@@ -294,17 +317,22 @@ TEST(SceneMotionBuiltin, TheDefaultSceneReadsItsShippedCurve) {
 
 TEST(SceneOverlays, ReadsEveryField) {
   const Scene scene = parse_scene(R"({"characters": {"count": 5},
-      "overlays": {"characters": [4, 0, 2], "stored_curve": true, "mapped_curve": false, "surface_grid": false}})",
+      "overlays": {"characters": [4, 0, 2], "stored_curve": true, "mapped_curve": false, "surface_grid": false,
+                   "cusps": true, "reach_spheres": true}})",
                                   "s.json");
   EXPECT_EQ(scene.overlays.characters, (std::vector<int>{4, 0, 2}));
   EXPECT_TRUE(scene.overlays.stored_curve);
   EXPECT_FALSE(scene.overlays.mapped_curve);
   EXPECT_FALSE(scene.overlays.surface_grid);
+  EXPECT_TRUE(scene.overlays.cusps);
+  EXPECT_TRUE(scene.overlays.reach_spheres);
   const OverlaySpec defaults = parse_scene(R"({"characters": {"count": 5}})", "s.json").overlays;
   EXPECT_TRUE(defaults.characters.empty());
   EXPECT_FALSE(defaults.stored_curve);
   EXPECT_TRUE(defaults.mapped_curve);
   EXPECT_TRUE(defaults.surface_grid);
+  EXPECT_FALSE(defaults.cusps);
+  EXPECT_FALSE(defaults.reach_spheres);
 }
 
 TEST(SceneOverlays, IndicesOutOfRangeAreRejected) {

@@ -73,7 +73,8 @@ int run_view(const ViewCli& cli) {
     if (scene.overlays.characters.empty()) scene.overlays.stored_curve = false;
   }
   options.hud = !cli.no_hud;
-  options.fixed_step = cli.frames.has_value() || !cli.script.empty();
+  // With --frames a run is a fixed sequence (tests, captures); otherwise playback follows the clock.
+  options.fixed_step = cli.frames.has_value();
   options.verbose = cli.verbose;
 
   auto log = std::make_shared<engine::ValidationLog>();

@@ -5,7 +5,8 @@ set(CROWD_CLI_CASES
   bad_frames unwritable_output too_many_characters no_vulkan_device
   dump_poses_jsonl dump_poses_csv unknown_skeleton bad_distribution missing_curve malformed_curve
   zero_count video_without_ffmpeg video_with_ffmpeg bench_smoke
-  curve_vectorize curve_metrics curve_figures curve_bad_input)
+  curve_vectorize curve_metrics curve_figures curve_bad_input
+  view_bad_input view_no_display view_screenshot view_record_script)
 foreach(name IN LISTS CROWD_CLI_CASES)
   add_test(NAME cli.${name}
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke.sh" "$<TARGET_FILE:crowd>" "${name}"

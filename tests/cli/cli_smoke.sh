@@ -26,7 +26,7 @@ case "$case_name" in
   version)
     expect_status "$(run --version)" 0; expect_in stdout "crowd " ;;
   help)
-    expect_status "$(run --help)" 0; expect_in stdout "render"; expect_in stdout "info"
+    expect_status "$(run --help)" 0; expect_in stdout "render"; expect_in stdout "info"; expect_in stdout "view"
     expect_status "$(run render --help)" 0; expect_in stdout "--frames"; expect_in stdout "--size"
     expect_status "$(run info --help)" 0
     expect_status "$(run)" 2
@@ -331,6 +331,58 @@ PY
     expect_in stderr "bad_skeleton.json:1"; expect_nothing_written map.svg
     expect_status "$(run curve vectorize missing.csv)" 2
     expect_in stderr "missing.csv" ;;
+  view_bad_input)
+    expect_status "$(run view --help)" 0; expect_in stdout "--present-mode"; expect_in stdout "--script"
+    expect_in stdout "--screenshot"; expect_in stdout "--record-to"
+    expect_status "$(run view --present-mode vsync)" 2; expect_in stderr "--present-mode vsync: expected fifo"
+    expect_status "$(run view --screenshot shot.png)" 2; expect_in stderr "--screenshot needs --frames"
+    expect_status "$(run view --frames 2 --screenshot shot.jpg)" 2; expect_in stderr "expected a .png"
+    expect_status "$(run view --frames 0)" 2; expect_in stderr "--frames 0"
+    expect_status "$(run view --record-to take.csv)" 2; expect_in stderr "expected a .json"
+    printf '0 move 10 10\n2 wiggle\n' > bad_script.txt
+    expect_status "$(run view --script bad_script.txt)" 2; expect_in stderr "bad_script.txt:2: unknown event"
+    expect_status "$(run view --script absent.txt)" 2; expect_in stderr "absent.txt"
+    expect_status "$(run view absent_scene.json)" 2; expect_in stderr "absent_scene.json"
+    expect_only bad_script.txt ;;
+  view_no_display)
+    # No X display: a clear refusal (exit 2), not a crash.
+    status="$(env -u DISPLAY -u WAYLAND_DISPLAY "$crowd" view --frames 1 >stdout 2>stderr; echo $?)"
+    expect_status "$status" 2; expect_in stderr "no display" ;;
+  view_screenshot)
+    command -v xvfb-run >/dev/null || { echo "SKIP ($case_name): xvfb-run is not installed (Debian: xvfb)"; exit 0; }
+    status="$(xvfb-run -a -s "-screen 0 1280x720x24" "$crowd" view --validate --frames 5 --size 320x180 \
+              --screenshot shot.png >stdout 2>stderr; echo $?)"
+    expect_status "$status" 0; expect_in stdout "viewer: 5 frames, 300 characters"
+    python3 - shot.png <<'PY' || fail "screenshot is not a 320x180 PNG"
+import struct, sys
+data = open(sys.argv[1], "rb").read(24)
+assert data[:8] == b"\x89PNG\r\n\x1a\n", data[:8]
+assert struct.unpack(">II", data[16:24]) == (320, 180), struct.unpack(">II", data[16:24])
+PY
+    ;;
+  view_record_script)
+    # The shipped demo script records a figure eight through the viewer's UI and saves it.
+    command -v xvfb-run >/dev/null || { echo "SKIP ($case_name): xvfb-run is not installed (Debian: xvfb)"; exit 0; }
+    status="$(xvfb-run -a -s "-screen 0 1280x720x24" "$crowd" view --validate --frames 110 --size 640x360 \
+              --characters 30 --script "$source/scenes/scripts/record_figure_eight.txt" --record-to eight.json \
+              >stdout 2>stderr; echo $?)"
+    expect_status "$status" 0; expect_in stdout "1 recording(s) saved"; expect_in stderr "saved to eight.json"
+    python3 - eight.json <<'PY' || fail "eight.json is not the recorded figure eight"
+import json, math, sys
+c = json.load(open(sys.argv[1]))
+assert c["version"] == 1 and c["model"]["skeleton"] == "arm2" and c["surface"]["kind"] == "plane", c["surface"]
+v = [x["position"] for x in c["vertices"]]
+assert len(v) >= 8, len(v)
+# On the scripted eight: x = 0.05 + 0.3 cos a, y = 0.18 sin 2a, z = 0 (within a few mm).
+for p in v:
+    a = math.acos(max(-1, min(1, (p[0] - 0.05) / 0.3)))
+    assert abs(p[2]) < 1e-6 and min(abs(p[1] - 0.18 * math.sin(2 * s * a)) for s in (1, -1)) < 0.006, p
+times = [x["time"] for x in c["vertices"]]
+assert all(b > a for a, b in zip(times, times[1:])), times
+PY
+    # The saved curve drives a crowd offscreen too.
+    printf '{"characters": {"count": 4}, "motion": {"curve": "eight.json"}}' > eight_scene.json
+    expect_status "$(run render eight_scene.json --frames 0-1 --size 160x90 -o out)" 0 ;;
   *) fail "unknown case" ;;
 esac
 echo "PASS ($case_name)"

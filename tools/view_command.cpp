@@ -119,7 +119,7 @@ Command add_view_command(CLI::App& app) {
   command->add_flag("--verbose", cli->verbose, "Report crowd rebuilds on stderr");
   add_gpu_options(*command, cli->gpu);
   command->footer("Controls: left drag orbit, right/middle or shift+left drag pan, wheel zoom, F frame the crowd, "
-                  "click pick, Space pause, . and , step, [ and ] speed, R record mode, H hide the HUD, Esc quit.");
+                  "click pick, G go to the pick, C clear it, Space pause, . and , step, [ and ] speed, R record mode, H hide the HUD, Esc quit.");
   return {command, [cli] { return run_view(*cli); }};
 }
 

@@ -313,6 +313,7 @@ void ViewerApp::on_key(int key, bool shift) {
   switch (key) {
     case GLFW_KEY_ESCAPE: window_.request_close(); break;
     case GLFW_KEY_F: frame_crowd(); break;
+    case GLFW_KEY_G: frame_picked(); break;
     case GLFW_KEY_SPACE: paused_ = !paused_; break;
     case GLFW_KEY_PERIOD: step(shift ? 10.0f : 1.0f); break;
     case GLFW_KEY_COMMA: step(shift ? -10.0f : -1.0f); break;
@@ -344,6 +345,14 @@ void ViewerApp::frame_crowd() {
   crowd_sphere(characters_, center, radius);
   const glm::vec2 size = viewport();
   camera_.frame(center, radius, size.x / std::max(1.0f, size.y));
+}
+
+void ViewerApp::frame_picked() {
+  if (!picked_) return;
+  const auto& c = characters_[static_cast<std::size_t>(*picked_)];
+  const glm::vec2 size = viewport();
+  // A standing character is about 1.8 m × its scale; its arms reach about as far sideways.
+  camera_.frame(c.position + glm::vec3(0.0f, 1.0f * c.scale, 0.0f), 1.3f * c.scale, size.x / std::max(1.0f, size.y));
 }
 
 void ViewerApp::pick(glm::vec2 position) {

@@ -94,6 +94,7 @@ class ViewerApp {
   void on_move(glm::vec2 position);
   void on_key(int key, bool shift);
   void frame_crowd();
+  void frame_picked();
   void pick(glm::vec2 pixel);
   void update_overlays();
   void enter_record_mode(bool on);

@@ -230,7 +230,8 @@ void ViewerApp::draw_hud(const FrameResult& last) {
     ImGui::TextUnformatted(
         "left drag: orbit     right/middle or shift+left drag: pan\n"
         "wheel, = -: zoom     arrows: orbit     W A S D: pan\n"
-        "F: frame the crowd   click: pick      C: clear the pick\n"
+        "F: frame the crowd   click: pick      G: go to the pick\n"
+        "C: clear the pick\n"
         "Space: pause   . ,: step (shift: 10)   [ ]: speed\n"
         "R: record mode       H: hide the HUD   Esc: quit");
   }

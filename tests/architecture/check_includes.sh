@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fails when a file in retarget/ includes Vulkan, GLFW or engine/ headers, or when only
-# engine/viewer/ is not the one to include GLFW. Prints each offending line.
+# engine/viewer/ is not the one to include GLFW or Dear ImGui. Prints each offending line.
 set -u
 root="$1"
 status=0
@@ -9,8 +9,8 @@ if hits=$(grep -rnE '#\s*include\s*[<"](vulkan/|GLFW/|engine/|volk)' "$root/reta
   echo "$hits"
   status=1
 fi
-if hits=$(grep -rnE '#\s*include\s*[<"]GLFW/' "$root/engine" "$root/tools" "$root/shaders" 2>/dev/null | grep -v "^$root/engine/viewer/"); then
-  echo "only engine/viewer/ may include GLFW:"
+if hits=$(grep -rnE '#\s*include\s*[<"](GLFW/|imgui|backends/imgui)' "$root/engine" "$root/tools" "$root/shaders" "$root/retarget" 2>/dev/null | grep -v "^$root/engine/viewer/"); then
+  echo "only engine/viewer/ may include GLFW or Dear ImGui:"
   echo "$hits"
   status=1
 fi

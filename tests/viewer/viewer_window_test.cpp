@@ -176,6 +176,33 @@ TEST(ViewerWindow, AClickPicksTheCharacterUnderTheCursor) {
   EXPECT_EQ(*report.picked, static_cast<int>(target));
 }
 
+// The HUD's widgets through the real pointer path: D re-vectorizes the scene's raw samples and
+// the count slider regenerates the crowd. Pixel positions are Dear ImGui 1.86's layout of the
+// HUD (window at (8, 8), default style and font); a layout change shows up here first.
+TEST(ViewerWindow, HudEditsRevectorizeTheCurveAndRegenerateTheCrowd) {
+  const retarget::Scene scene = small_scene(60, 800, 450);
+  const std::size_t stored_vertices = scene.motion.curve.vertices.size();
+  ViewerOptions options;
+  options.frames = 24;
+  options.script = engine::viewer::parse_input_script(script_text({
+      "2 move 80 244", "2 press left", "3 release left",  // open "Curve and vectorization"
+      "5 move 120 347", "5 press left", "6 move 180 347", "7 move 205 347", "8 release left",  // drag D up
+      "10 move 80 244", "10 press left", "11 release left",  // close it
+      "12 move 60 221", "12 press left", "13 release left",  // open "Crowd"
+      "15 move 30 244", "15 press left", "16 move 60 244", "17 release left",  // the count slider
+  }), "hud.txt");
+  retarget::Scene final_scene;
+  const auto report = run_viewer(scene, options, 800, 450, [&](ViewerApp& app, engine::Context&) {
+    final_scene = app.scene();
+  });
+  EXPECT_EQ(report.crowd_rebuilds, 2) << "one for the new curve, one for the new count";
+  EXPECT_NE(report.characters, 60u) << "the count slider did not change the crowd";
+  EXPECT_EQ(static_cast<int>(report.characters), final_scene.characters.count);
+  EXPECT_NE(report.curve_source.find("re-vectorized"), std::string::npos) << report.curve_source;
+  EXPECT_LT(final_scene.motion.curve.vertices.size(), stored_vertices) << "a larger D keeps fewer vertices";
+  EXPECT_GT(final_scene.motion.curve.parameters.distance, scene.motion.curve.parameters.distance);
+}
+
 // A square traced with the mouse on Model-1's plane, corner to corner.
 struct SquarePath {
   glm::vec3 center;  // chain-root frame

@@ -28,8 +28,8 @@ std::string numbered(const char* name, std::uint32_t i) {
 Presenter::Presenter(const Context& context, Window& window, VkPresentModeKHR mode)
     : context_(context), window_(window) {
   swapchain_ = std::make_unique<Swapchain>(context, window.create_surface(context.instance()), mode);
-  VkExtent2D extent = window.framebuffer_extent();
-  swapchain_->recreate(extent);
+  window_extent_ = window.framebuffer_extent();
+  swapchain_->recreate(window_extent_);
 
   VkAttachmentDescription color{};
   color.format = swapchain_->format();
@@ -117,6 +117,7 @@ void Presenter::rebuild() {
   if (extent.width == 0 || extent.height == 0) return;  // minimised: keep the old one until restored
   context_.wait_idle();
   framebuffers_.clear();
+  window_extent_ = extent;
   swapchain_->recreate(extent);
   create_framebuffers();
   stale_ = false;
@@ -126,8 +127,9 @@ void Presenter::rebuild() {
 std::optional<Presenter::Frame> Presenter::begin_frame() {
   const VkExtent2D window = window_.framebuffer_extent();
   if (window.width == 0 || window.height == 0) return std::nullopt;  // minimised
-  const VkExtent2D current = swapchain_->extent();
-  if (stale_ || window.width != current.width || window.height != current.height) {
+  // Against the window size the swapchain was built for, not its own extent: a surface may
+  // clamp the extent, and comparing with that would rebuild every frame.
+  if (stale_ || window.width != window_extent_.width || window.height != window_extent_.height) {
     rebuild();
     if (stale_) return std::nullopt;
   }

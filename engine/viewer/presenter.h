@@ -80,6 +80,7 @@ class Presenter {
   std::array<Slot, kFramesInFlight> slots_;
   std::uint32_t next_slot_ = 0;
   bool stale_ = false;  // present said the swapchain no longer fits the window
+  VkExtent2D window_extent_{0, 0};  // the window's framebuffer size at the last (re)build
   int rebuilds_ = 0;
   Buffer capture_;
   std::optional<std::uint32_t> capture_slot_;

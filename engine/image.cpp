@@ -29,6 +29,11 @@ Image::Image(const Context& context, VkExtent2D extent, VkFormat format, VkImage
   context.name(memory_.get(), debug_name + ".memory");
   CROWD_VK(vkBindImageMemory(context.device(), image, memory_.get(), 0));
 
+  view_ = create_image_view(context, image, format, aspect, debug_name + ".view");
+}
+
+UniqueHandle<VkImageView> create_image_view(const Context& context, VkImage image, VkFormat format,
+                                            VkImageAspectFlags aspect, const std::string& debug_name) {
   VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   view_info.image = image;
   view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
@@ -36,8 +41,8 @@ Image::Image(const Context& context, VkExtent2D extent, VkFormat format, VkImage
   view_info.subresourceRange = {aspect, 0, 1, 0, 1};
   VkImageView view = VK_NULL_HANDLE;
   CROWD_VK(vkCreateImageView(context.device(), &view_info, nullptr, &view));
-  view_ = {context.device(), view, vkDestroyImageView};
-  context.name(view, debug_name + ".view");
+  context.name(view, debug_name);
+  return {context.device(), view, vkDestroyImageView};
 }
 
 }  // namespace crowd::engine

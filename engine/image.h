@@ -30,4 +30,8 @@ class Image {
   VkImageAspectFlags aspect_;
 };
 
+// A 2D view of the whole of `image` (one mip level, one layer).
+UniqueHandle<VkImageView> create_image_view(const Context& context, VkImage image, VkFormat format,
+                                            VkImageAspectFlags aspect, const std::string& debug_name);
+
 }  // namespace crowd::engine

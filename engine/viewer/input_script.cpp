@@ -84,6 +84,12 @@ std::vector<ScriptedEvent> parse_input_script(std::string_view text, const std::
     const auto expect_arguments = [&](std::size_t low, std::size_t high, const char* usage) {
       if (w.size() - 2 < low || w.size() - 2 > high) line.fail(std::string("expected \"FRAME ") + usage + "\"");
     };
+    // The optional fourth word of press, release and key.
+    const auto optional_shift = [&](const char* after) {
+      if (w.size() < 4) return false;
+      if (w[3] != "shift") line.fail(std::string("expected \"shift\" or nothing after the ") + after + ", got \"" + w[3] + "\"");
+      return true;
+    };
     if (kind == "move") {
       expect_arguments(2, 2, "move X Y");
       e.kind = InputKind::Move;
@@ -96,10 +102,7 @@ std::vector<ScriptedEvent> parse_input_script(std::string_view text, const std::
       expect_arguments(1, 2, "press|release left|right|middle [shift]");
       e.kind = kind == "press" ? InputKind::Press : InputKind::Release;
       e.button = mouse_button(line, w[2]);
-      if (w.size() == 4) {
-        if (w[3] != "shift") line.fail("expected \"shift\" or nothing after the button, got \"" + w[3] + "\"");
-        e.shift = true;
-      }
+      e.shift = optional_shift("button");
     } else if (kind == "scroll") {
       expect_arguments(1, 1, "scroll STEPS");
       e.kind = InputKind::Scroll;
@@ -109,10 +112,7 @@ std::vector<ScriptedEvent> parse_input_script(std::string_view text, const std::
       e.kind = InputKind::Key;
       e.key = key_from_name(w[2]);
       if (e.key < 0) line.fail("unknown key \"" + w[2] + "\" (a letter, digit, space, escape, enter, tab, arrows, period, comma, minus, equal, [ or ])");
-      if (w.size() == 4) {
-        if (w[3] != "shift") line.fail("expected \"shift\" or nothing after the key, got \"" + w[3] + "\"");
-        e.shift = true;
-      }
+      e.shift = optional_shift("key");
     } else if (kind == "resize") {
       expect_arguments(2, 2, "resize W H");
       e.kind = InputKind::Resize;

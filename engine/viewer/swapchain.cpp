@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/image.h"
 #include "engine/vulkan_error.h"
 #include "retarget/input_error.h"
 
@@ -73,10 +74,7 @@ Swapchain::~Swapchain() {
   vkDestroySurfaceKHR(context_.instance(), surface_, nullptr);
 }
 
-void Swapchain::destroy_views() {
-  for (VkImageView v : views_) vkDestroyImageView(context_.device(), v, nullptr);
-  views_.clear();
-}
+void Swapchain::destroy_views() { views_.clear(); }
 
 void Swapchain::recreate(VkExtent2D wanted) {
   context_.wait_idle();
@@ -117,16 +115,9 @@ void Swapchain::recreate(VkExtent2D wanted) {
   CROWD_VK(vkGetSwapchainImagesKHR(context_.device(), swapchain_, &count, nullptr));
   images_.resize(count);
   CROWD_VK(vkGetSwapchainImagesKHR(context_.device(), swapchain_, &count, images_.data()));
-  for (VkImage image : images_) {
-    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    view.image = image;
-    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    view.format = format_;
-    view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkImageView v = VK_NULL_HANDLE;
-    CROWD_VK(vkCreateImageView(context_.device(), &view, nullptr, &v));
-    views_.push_back(v);
-  }
+  for (std::uint32_t i = 0; i < count; ++i)
+    views_.push_back(create_image_view(context_, images_[i], format_, VK_IMAGE_ASPECT_COLOR_BIT,
+                                       "viewer.swapchain.view." + std::to_string(i)));
 }
 
 bool Swapchain::acquire(VkSemaphore signal, std::uint32_t& index) {

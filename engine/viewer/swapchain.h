@@ -10,6 +10,7 @@
 #include <vulkan/vulkan.h>
 
 #include "engine/context.h"
+#include "engine/unique_handle.h"
 
 namespace crowd::engine::viewer {
 
@@ -34,7 +35,7 @@ class Swapchain {
   VkPresentModeKHR present_mode() const { return mode_; }
   std::uint32_t image_count() const { return static_cast<std::uint32_t>(images_.size()); }
   VkImage image(std::uint32_t i) const { return images_[i]; }
-  VkImageView view(std::uint32_t i) const { return views_[i]; }
+  VkImageView view(std::uint32_t i) const { return views_[i].get(); }
   // The image bytes are B, G, R, A (else R, G, B, A).
   bool bgra() const { return format_ == VK_FORMAT_B8G8R8A8_SRGB || format_ == VK_FORMAT_B8G8R8A8_UNORM; }
 
@@ -54,7 +55,7 @@ class Swapchain {
   VkPresentModeKHR mode_;
   VkExtent2D extent_{0, 0};
   std::vector<VkImage> images_;
-  std::vector<VkImageView> views_;
+  std::vector<UniqueHandle<VkImageView>> views_;
 };
 
 }  // namespace crowd::engine::viewer

@@ -8,4 +8,8 @@ target_link_libraries(crowd_gpu_test_main PUBLIC GTest::gtest)
 # the driver before the report; preloading this shim (dlclose does nothing) keeps the symbols.
 if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
   add_library(crowd_no_dlclose SHARED no_dlclose.c)
+  # Not instrumented itself: it is preloaded into every process a test starts, Xvfb and the
+  # shells of xvfb-run too, which would crash on an unresolved __asan_init.
+  target_compile_options(crowd_no_dlclose PRIVATE -fno-sanitize=all)
+  target_link_options(crowd_no_dlclose PRIVATE -fno-sanitize=all)
 endif()

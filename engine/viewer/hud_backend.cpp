@@ -19,7 +19,7 @@ void check_imgui_result(VkResult result) {
 }  // namespace
 
 HudBackend::HudBackend(const Context& context, Window& window, VkRenderPass render_pass, std::uint32_t image_count)
-    : context_(context), image_count_(image_count) {
+    : context_(context) {
   // The font atlas is the only image the HUD samples.
   const std::array<VkDescriptorPoolSize, 1> sizes{{{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4}}};
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -64,12 +64,6 @@ HudBackend::~HudBackend() {
   ImGui_ImplVulkan_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
-}
-
-void HudBackend::set_image_count(std::uint32_t image_count) {
-  if (image_count == image_count_) return;
-  image_count_ = image_count;
-  ImGui_ImplVulkan_SetMinImageCount(2);
 }
 
 void HudBackend::new_frame(glm::vec2 position, std::uint32_t buttons, float wheel) {

@@ -17,26 +17,27 @@ namespace crowd::engine::viewer {
 
 class HudBackend {
  public:
+  // `image_count`: ImGui keeps one vertex buffer per image, at least as many as frames in flight.
   HudBackend(const Context& context, Window& window, VkRenderPass render_pass, std::uint32_t image_count);
   ~HudBackend();
   HudBackend(const HudBackend&) = delete;
   HudBackend& operator=(const HudBackend&) = delete;
 
-  // Starts an ImGui frame with the pointer at `position` (window pixels), `buttons` held
-  // (bit i: button i) and `wheel` steps scrolled since the last frame.
+  // Starts an ImGui frame with the pointer at `position` (window pixels), `buttons` down (bit i:
+  // button i; the caller includes buttons pressed and already released since the last frame, so
+  // a quick click still reaches ImGui) and `wheel` steps scrolled since the last frame.
   void new_frame(glm::vec2 position, std::uint32_t buttons, float wheel);
   // Ends the frame and records its draw data (inside the overlay render pass).
   void render(VkCommandBuffer cmd);
-  void set_image_count(std::uint32_t image_count);
 
-  // Whether the HUD is using the pointer or the keyboard this frame (then the 3D view must not).
+  // Whether the HUD was using the pointer or the keyboard in the last frame (then the 3D view
+  // must not).
   bool wants_mouse() const;
   bool wants_keyboard() const;
 
  private:
   const Context& context_;
   UniqueHandle<VkDescriptorPool> pool_;
-  std::uint32_t image_count_;
 };
 
 }  // namespace crowd::engine::viewer

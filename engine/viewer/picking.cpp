@@ -41,18 +41,19 @@ std::optional<float> ray_capsule_hit(const Ray& ray, glm::vec3 a, glm::vec3 b, f
 
 std::optional<int> pick_character(const Ray& ray, const retarget::Scene& scene,
                                   std::span<const retarget::Character> characters,
-                                  std::span<const gpu::CharacterGpu> packed, std::span<const glm::vec3> joints_world) {
+                                  std::span<const gpu::CharacterGpu> packed, std::span<const float> bone_scales,
+                                  std::span<const glm::vec3> joints_world) {
   std::optional<int> best;
   float best_t = INFINITY;
   for (std::size_t c = 0; c < characters.size() && c < packed.size(); ++c) {
     const auto& skeleton = scene.characters.kinds[static_cast<std::size_t>(characters[c].kind)].skeleton;
     const std::size_t first = packed[c].first_joint;
-    if (first + skeleton.joints.size() > joints_world.size()) break;
+    if (first + skeleton.joints.size() > joints_world.size() || first + skeleton.joints.size() > bone_scales.size()) break;
     for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
       const int parent = skeleton.joints[j].parent;
       const glm::vec3 end = joints_world[first + j];
       const glm::vec3 start = parent < 0 ? end : joints_world[first + static_cast<std::size_t>(parent)];
-      const float radius = skeleton.joint_sphere_radius(static_cast<int>(j)) * characters[c].scale;
+      const float radius = skeleton.joint_sphere_radius(static_cast<int>(j)) * bone_scales[first + j];
       if (const auto t = ray_capsule_hit(ray, start, end, radius); t && *t < best_t) {
         best_t = *t;
         best = static_cast<int>(c);

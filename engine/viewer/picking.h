@@ -17,10 +17,12 @@ namespace crowd::engine::viewer {
 // `radius`, exactly (cylinder and both spherical caps); 0 from inside; nullopt when it misses.
 std::optional<float> ray_capsule_hit(const Ray& ray, glm::vec3 a, glm::vec3 b, float radius);
 
-// The index of the nearest character hit. `joints_world` holds every character's joints
-// (packed[c].first_joint onward, its kind's skeleton order).
+// The index of the nearest character hit. `joints_world` holds every character's joints and
+// `bone_scales` their bone scale factors (both from packed[c].first_joint on, in its kind's
+// skeleton order): a bone's capsule has its joint's radius times that factor, as drawn.
 std::optional<int> pick_character(const Ray& ray, const retarget::Scene& scene,
                                   std::span<const retarget::Character> characters,
-                                  std::span<const gpu::CharacterGpu> packed, std::span<const glm::vec3> joints_world);
+                                  std::span<const gpu::CharacterGpu> packed, std::span<const float> bone_scales,
+                                  std::span<const glm::vec3> joints_world);
 
 }  // namespace crowd::engine::viewer

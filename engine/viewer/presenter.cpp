@@ -29,7 +29,8 @@ Presenter::Presenter(const Context& context, Window& window, VkPresentModeKHR mo
     : context_(context), window_(window) {
   swapchain_ = std::make_unique<Swapchain>(context, window.create_surface(context.instance()), mode);
   window_extent_ = window.framebuffer_extent();
-  swapchain_->recreate(window_extent_);
+  if (!swapchain_->recreate(window_extent_))
+    throw NoDeviceError("the window has no size yet (0 x 0): cannot build its swapchain");
 
   VkAttachmentDescription color{};
   color.format = swapchain_->format();
@@ -114,12 +115,16 @@ void Presenter::create_framebuffers() {
 
 void Presenter::rebuild() {
   const VkExtent2D extent = window_.framebuffer_extent();
-  if (extent.width == 0 || extent.height == 0) return;  // minimised: keep the old one until restored
+  if (extent.width == 0 || extent.height == 0) {  // minimised: keep the old one until restored
+    stale_ = true;
+    return;
+  }
   context_.wait_idle();
   framebuffers_.clear();
+  const bool built = swapchain_->recreate(extent);
+  create_framebuffers();  // for the new images, or again for the old ones
+  if (!built) return;     // minimised meanwhile: stay stale, try again next frame
   window_extent_ = extent;
-  swapchain_->recreate(extent);
-  create_framebuffers();
   stale_ = false;
   ++rebuilds_;
 }
@@ -130,6 +135,7 @@ std::optional<Presenter::Frame> Presenter::begin_frame() {
   // Against the window size the swapchain was built for, not its own extent: a surface may
   // clamp the extent, and comparing with that would rebuild every frame.
   if (stale_ || window.width != window_extent_.width || window.height != window_extent_.height) {
+    stale_ = true;
     rebuild();
     if (stale_) return std::nullopt;
   }

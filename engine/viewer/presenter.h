@@ -58,6 +58,7 @@ class Presenter {
   VkRenderPass overlay_render_pass() const { return render_pass_.get(); }
   std::uint32_t image_count() const { return swapchain_->image_count(); }
   VkPresentModeKHR present_mode() const { return swapchain_->present_mode(); }
+  bool can_capture() const { return swapchain_->can_read_back(); }
   // How many times the swapchain was rebuilt (resizes), for the HUD and tests.
   int rebuilds() const { return rebuilds_; }
 

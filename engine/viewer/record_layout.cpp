@@ -5,7 +5,9 @@
 namespace crowd::engine::viewer {
 
 RecordLayout record_layout(std::span<const retarget::Character> characters, const retarget::CameraSpec& camera) {
-  float max_x = 0.0f, max_z = 0.0f;
+  // From the first character, not the origin: a crowd may stand anywhere.
+  float max_x = characters.empty() ? 0.0f : characters.front().position.x;
+  float max_z = characters.empty() ? 0.0f : characters.front().position.z;
   for (const auto& c : characters) {
     max_x = std::max(max_x, c.position.x);
     max_z = std::max(max_z, c.position.z);

@@ -76,16 +76,20 @@ Swapchain::~Swapchain() {
 
 void Swapchain::destroy_views() { views_.clear(); }
 
-void Swapchain::recreate(VkExtent2D wanted) {
+bool Swapchain::recreate(VkExtent2D wanted) {
   context_.wait_idle();
   VkSurfaceCapabilitiesKHR caps;
   CROWD_VK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(context_.physical_device(), surface_, &caps));
+  VkExtent2D extent;
   if (caps.currentExtent.width != 0xFFFFFFFFu) {
-    extent_ = caps.currentExtent;
+    extent = caps.currentExtent;
   } else {
-    extent_.width = std::clamp(wanted.width, caps.minImageExtent.width, caps.maxImageExtent.width);
-    extent_.height = std::clamp(wanted.height, caps.minImageExtent.height, caps.maxImageExtent.height);
+    extent.width = std::clamp(wanted.width, caps.minImageExtent.width, caps.maxImageExtent.width);
+    extent.height = std::clamp(wanted.height, caps.minImageExtent.height, caps.maxImageExtent.height);
   }
+  if (extent.width == 0 || extent.height == 0) return false;  // minimised since the caller looked
+  extent_ = extent;
+  read_back_ = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0;
   std::uint32_t images = std::max(caps.minImageCount + 1, 3u);
   if (caps.maxImageCount > 0) images = std::min(images, caps.maxImageCount);
 
@@ -118,6 +122,7 @@ void Swapchain::recreate(VkExtent2D wanted) {
   for (std::uint32_t i = 0; i < count; ++i)
     views_.push_back(create_image_view(context_, images_[i], format_, VK_IMAGE_ASPECT_COLOR_BIT,
                                        "viewer.swapchain.view." + std::to_string(i)));
+  return true;
 }
 
 bool Swapchain::acquire(VkSemaphore signal, std::uint32_t& index) {

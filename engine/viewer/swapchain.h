@@ -27,8 +27,9 @@ class Swapchain {
   Swapchain(const Swapchain&) = delete;
   Swapchain& operator=(const Swapchain&) = delete;
 
-  // Waits for the device, then builds the swapchain for `extent` (clamped to what the surface allows).
-  void recreate(VkExtent2D extent);
+  // Waits for the device, then builds the swapchain for `extent` (clamped to what the surface
+  // allows). False, keeping the old one, when the surface is 0 × 0 (minimised).
+  bool recreate(VkExtent2D extent);
 
   VkFormat format() const { return format_; }
   VkExtent2D extent() const { return extent_; }
@@ -36,6 +37,8 @@ class Swapchain {
   std::uint32_t image_count() const { return static_cast<std::uint32_t>(images_.size()); }
   VkImage image(std::uint32_t i) const { return images_[i]; }
   VkImageView view(std::uint32_t i) const { return views_[i].get(); }
+  // Whether the images allow copies out of them (screenshots).
+  bool can_read_back() const { return read_back_; }
   // The image bytes are B, G, R, A (else R, G, B, A).
   bool bgra() const { return format_ == VK_FORMAT_B8G8R8A8_SRGB || format_ == VK_FORMAT_B8G8R8A8_UNORM; }
 
@@ -54,6 +57,7 @@ class Swapchain {
   VkColorSpaceKHR color_space_ = VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
   VkPresentModeKHR mode_;
   VkExtent2D extent_{0, 0};
+  bool read_back_ = false;
   std::vector<VkImage> images_;
   std::vector<UniqueHandle<VkImageView>> views_;
 };

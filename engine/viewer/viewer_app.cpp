@@ -9,6 +9,7 @@
 #include "engine/atomic_file.h"
 #include "engine/camera.h"
 #include "engine/png_file.h"
+#include "engine/vulkan_error.h"
 #include "engine/viewer/picking.h"
 #include "engine/viewer/record_layout.h"
 #include "retarget/curve_sampling.h"
@@ -54,7 +55,10 @@ ViewerApp::ViewerApp(Context& context, Window& window, retarget::Scene scene, Vi
     show_reach_ = scene_.overlays.reach_spheres;
   }
   scene_overlay_characters_ = scene_.overlays.characters;
+  static_assert(Presenter::kFramesInFlight == CrowdRenderer::kFrameSlots, "one readback slot per frame in flight");
   presenter_ = std::make_unique<Presenter>(context_, window_, options_.present_mode);
+  if (options_.screenshot && !presenter_->can_capture())
+    throw NoDeviceError("--screenshot: this window's swapchain images cannot be copied from (no TRANSFER_SRC usage)");
   characters_ = retarget::generate_crowd(scene_.characters, scene_.seed, scene_.motion);
   requested_count_ = static_cast<int>(characters_.size());
   update_overlays();
@@ -73,7 +77,10 @@ float ViewerApp::clock_seconds() const {
 }
 
 glm::vec2 ViewerApp::viewport() const {
-  const VkExtent2D e = presenter_->extent();
+  // The window's framebuffer now, which the next frame is drawn at (the swapchain may still
+  // have the old size on the frame of a resize).
+  VkExtent2D e = window_.framebuffer_extent();
+  if (e.width == 0 || e.height == 0) e = presenter_->extent();
   return {static_cast<float>(e.width), static_cast<float>(e.height)};
 }
 
@@ -85,9 +92,16 @@ void ViewerApp::rebuild_crowd() {
   context_.wait_idle();
   renderer_.reset();
   slot_valid_.fill(false);
+  retarget::Character picked_before;  // (a plain value: GCC 12 misreads an optional here)
+  if (picked_) picked_before = characters_[static_cast<std::size_t>(*picked_)];
   const auto build = [&] {
     characters_ = retarget::generate_crowd(scene_.characters, scene_.seed, scene_.motion);
-    if (picked_ && *picked_ >= static_cast<int>(characters_.size())) picked_.reset();
+    // The pick survives only if its index still names the same character (a curve change keeps
+    // the crowd; a count or distribution change may not).
+    if (picked_ && (*picked_ >= static_cast<int>(characters_.size()) ||
+                    characters_[static_cast<std::size_t>(*picked_)].position != picked_before.position ||
+                    characters_[static_cast<std::size_t>(*picked_)].scale != picked_before.scale))
+      picked_.reset();
     update_overlays();
     renderer_ = std::make_unique<CrowdRenderer>(context_, scene_, characters_, presenter_->extent());
   };
@@ -100,6 +114,7 @@ void ViewerApp::rebuild_crowd() {
     requested_count_ = scene_.characters.count;
     build();
   }
+  reset_picked_facts();
   ++report_.crowd_rebuilds;
   if (options_.verbose)
     std::fprintf(stderr, "crowd view: crowd rebuilt: %zu characters, curve %s (%zu vertices)\n", characters_.size(),
@@ -258,19 +273,29 @@ void ViewerApp::apply(const InputEvent& event) {
     case InputKind::Release: on_release(event); break;
     case InputKind::Scroll:
       mouse_.wheel += event.scroll;
-      if (!(hud_ && hud_->wants_mouse())) camera_.zoom(event.scroll);
+      if (!over_hud(mouse_.position)) camera_.zoom(event.scroll);
       break;
     case InputKind::Key: on_key(event.key, event.shift); break;
     case InputKind::Resize: window_.set_size(event.width, event.height); break;
   }
 }
 
+bool ViewerApp::over_hud(glm::vec2 position) const {
+  if (!hud_ || !hud_visible_) return false;
+  // The panel's rectangle as last drawn, for presses that arrive before ImGui has seen the
+  // cursor there (a jump and a press within one frame); else what ImGui says.
+  const bool inside = position.x >= hud_rect_.x && position.y >= hud_rect_.y &&
+                      position.x < hud_rect_.x + hud_rect_.z && position.y < hud_rect_.y + hud_rect_.w;
+  return inside || hud_->wants_mouse();
+}
+
 void ViewerApp::on_press(const InputEvent& event) {
   mouse_.buttons |= 1u << event.button;
+  mouse_.pressed |= 1u << event.button;
   mouse_.press_position = mouse_.position;
   mouse_.dragged = false;
   mouse_.shift = event.shift;
-  press_on_hud_ = hud_ && hud_visible_ && hud_->wants_mouse();
+  press_on_hud_ = over_hud(mouse_.position);
   if (press_on_hud_) return;
   if (record_mode_ && event.button == kMouseLeft && !event.shift) {
     recorder_->begin();
@@ -286,7 +311,13 @@ void ViewerApp::on_release(const InputEvent& event) {
     finish_recording();
     return;
   }
-  if (!mouse_.dragged && !record_mode_) pick(mouse_.position);
+  if (!mouse_.dragged && !record_mode_) {
+    try {
+      pick(mouse_.position);
+    } catch (const retarget::InputError& error) {
+      status_ = error.what();
+    }
+  }
 }
 
 void ViewerApp::on_move(glm::vec2 position) {
@@ -358,19 +389,21 @@ void ViewerApp::frame_picked() {
 void ViewerApp::pick(glm::vec2 position) {
   const Ray ray = pixel_ray(camera_.spec(), position * window_pixel_scale(), viewport());
   const std::vector<glm::vec3> joints = renderer_->read_joint_positions();
-  picked_ = pick_character(ray, scene_, characters_, renderer_->data().characters, joints);
+  picked_ = pick_character(ray, scene_, characters_, renderer_->data().characters, renderer_->data().bone_scales, joints);
+  reset_picked_facts();
+  report_.picked = picked_;
+  pending_overlays_ = true;
+}
+
+void ViewerApp::reset_picked_facts() {
   picked_error_sum_ = picked_error_max_ = 0.0;
   picked_samples_ = picked_clamped_ = 0;
   picked_ratios_.clear();
-  if (picked_) {
-    const auto& character = characters_[static_cast<std::size_t>(*picked_)];
-    const auto drives = renderer_->motion().drives(character.kind);
-    for (std::size_t d = 0; d < drives.size(); ++d)
-      picked_ratios_.push_back(renderer_->motion().make_drive(character, d).ratio);
-    sample_picked();
-  }
-  report_.picked = picked_;
-  pending_overlays_ = true;
+  if (!picked_ || !scene_.motion.enabled) return;
+  const auto& character = characters_[static_cast<std::size_t>(*picked_)];
+  const auto drives = renderer_->motion().drives(character.kind);
+  for (std::size_t d = 0; d < drives.size(); ++d)
+    picked_ratios_.push_back(renderer_->motion().make_drive(character, d).ratio);
 }
 
 void ViewerApp::sample_picked() {
@@ -410,12 +443,21 @@ ViewerReport ViewerApp::run() {
       renderer_->rebuild_overlays();
     }
 
-    std::vector<InputEvent> events;
+    // Events left over from the last frame come first: handling stops at an edit that rebuilds the
+    // crowd, so that no later event sees the new curve with the old renderer.
+    std::vector<InputEvent> events = std::move(carried_events_);
+    carried_events_.clear();
     window_.poll(events, !scripted);
     while (next_event < options_.script.size() && options_.script[next_event].frame <= presented_)
       events.push_back(options_.script[next_event++].event);
     mouse_.wheel = 0.0f;
-    for (const InputEvent& e : events) apply(e);
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      apply(events[i]);
+      if (pending_rebuild_) {
+        carried_events_.assign(events.begin() + static_cast<std::ptrdiff_t>(i) + 1, events.end());
+        break;
+      }
+    }
     if (record_mode_ && recorder_ && recorder_->recording()) {
       record_sample();
     } else if (record_mode_ && recorder_ && scene_.motion.curve.model.skeleton == recorder_->model().skeleton) {
@@ -432,7 +474,8 @@ ViewerReport ViewerApp::run() {
 
     const auto frame = presenter_->begin_frame();
     if (!frame) {
-      if (window_.framebuffer_extent().width == 0) window_.wait();  // minimised: sleep, do not spin
+      const VkExtent2D size = window_.framebuffer_extent();
+      if (size.width == 0 || size.height == 0) window_.wait();  // minimised: sleep, do not spin
       continue;
     }
     if (slot_valid_[frame->slot]) {
@@ -449,7 +492,6 @@ ViewerReport ViewerApp::run() {
     const VkExtent2D target = renderer_->target().extent();
     if (extent.width != target.width || extent.height != target.height) {
       renderer_->resize(extent);
-      if (hud_) hud_->set_image_count(presenter_->image_count());
     }
     renderer_->set_camera(camera_.spec());
     last_frame_seconds_ = static_cast<float>(scene_time_);
@@ -458,7 +500,8 @@ ViewerReport ViewerApp::run() {
     presenter_->blit(*frame, renderer_->target().color_image(), renderer_->target().extent());
     presenter_->begin_overlay_pass(*frame);
     if (hud_) {
-      hud_->new_frame(mouse_.position, mouse_.buttons, mouse_.wheel);
+      hud_->new_frame(mouse_.position, mouse_.buttons | mouse_.pressed, mouse_.wheel);
+      mouse_.pressed = 0;
       if (record_mode_) draw_model_overlay();
       if (hud_visible_) draw_hud(last_result_);
       hud_->render(frame->cmd);

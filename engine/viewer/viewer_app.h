@@ -81,6 +81,7 @@ class ViewerApp {
   struct Mouse {
     glm::vec2 position{0.0f};
     std::uint32_t buttons = 0;  // bit per button held
+    std::uint32_t pressed = 0;  // bit per button pressed since the HUD's last frame
     glm::vec2 press_position{0.0f};
     bool dragged = false;       // moved more than a few pixels since the press
     float wheel = 0.0f;         // this frame's scroll, for the HUD
@@ -108,6 +109,8 @@ class ViewerApp {
   void step(float frames);
   glm::vec2 window_pixel_scale() const;  // framebuffer pixels per window coordinate
   void sample_picked();
+  void reset_picked_facts();  // ratios from the current renderer, statistics from zero
+  bool over_hud(glm::vec2 position) const;
   void draw_hud(const FrameResult& last);
   void draw_model_overlay();
   float clock_seconds() const;
@@ -124,9 +127,12 @@ class ViewerApp {
   OrbitCamera camera_;
   Mouse mouse_;
   std::string status_;  // last message shown in the HUD (errors of edits, saved files)
-  std::optional<retarget::Scene> scene_backup_;  // before an edit, to undo one the crowd refuses
+  std::optional<retarget::Scene> scene_backup_;
+  std::optional<retarget::CharactersSpec> hud_characters_;  // the distributions being edited  // before an edit, to undo one the crowd refuses
   std::vector<int> scene_overlay_characters_;    // the scene's own overlay selection
   bool press_on_hud_ = false;
+  glm::vec4 hud_rect_{0.0f};  // x, y, width, height of the HUD panel as last drawn (window pixels)
+  std::vector<InputEvent> carried_events_;  // not yet handled when an edit asked for a rebuild
   bool hud_visible_ = true;
   bool pending_rebuild_ = false, pending_revectorize_ = false, pending_overlays_ = false;
   std::optional<OrbitCamera> camera_before_record_;

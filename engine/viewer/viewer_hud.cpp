@@ -151,19 +151,21 @@ void ViewerApp::draw_hud(const FrameResult& last) {
     } else {
       ImGui::Text("%zu characters (placed by the scene's list)", characters_.size());
     }
-    retarget::Scene edited = scene_;
-    bool done = edit_distribution("scale", edited.characters.scale, 0.1f, 3.0f);
-    for (std::size_t g = 0; g < edited.characters.limbs.size(); ++g) {
+    // Edited on a copy: the scene (and the undo backup) change only when a slider is released.
+    if (!hud_characters_) hud_characters_ = scene_.characters;
+    bool done = edit_distribution("scale", hud_characters_->scale, 0.1f, 3.0f);
+    for (std::size_t g = 0; g < hud_characters_->limbs.size(); ++g) {
       std::string label = "limb group " + std::to_string(g + 1) + ":";
-      for (const auto& chain : edited.characters.limbs[g].chains) label += " " + chain;
-      done |= edit_distribution(label.c_str(), edited.characters.limbs[g].scale, 0.1f, 3.0f);
+      for (const auto& chain : hud_characters_->limbs[g].chains) label += " " + chain;
+      done |= edit_distribution(label.c_str(), hud_characters_->limbs[g].scale, 0.1f, 3.0f);
     }
     if (done) {
       scene_backup_ = scene_;
+      scene_.characters.scale = hud_characters_->scale;
+      scene_.characters.limbs = hud_characters_->limbs;
       pending_rebuild_ = true;
     }
-    scene_.characters.scale = edited.characters.scale;
-    scene_.characters.limbs = edited.characters.limbs;
+    if (done || !ImGui::IsAnyItemActive()) hud_characters_.reset();
   }
 
   if (scene_.motion.enabled && ImGui::CollapsingHeader("Curve and vectorization")) {
@@ -236,6 +238,8 @@ void ViewerApp::draw_hud(const FrameResult& last) {
         "R: record mode       H: hide the HUD   Esc: quit");
   }
   if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
+  const ImVec2 position = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  hud_rect_ = glm::vec4(position.x, position.y, size.x, size.y);
   ImGui::End();
 }
 

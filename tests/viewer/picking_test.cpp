@@ -53,15 +53,23 @@ TEST(PickCharacter, TheNearestCharacterOnTheRayWins) {
     glm::vec3 p = characters[c].position + glm::vec3(0, 1.4f, 0);
     for (std::size_t j = 0; j < joints; ++j, p.x += 0.3f) world.push_back(p);
   }
+  std::vector<float> scales(world.size(), 1.0f);
+  using crowd::engine::viewer::pick_character;
   const Ray ray = ray_from({0.3f, 1.4f, 20}, {0, 0, -1});
-  const auto picked = crowd::engine::viewer::pick_character(ray, scene, characters, packed, world);
+  const auto picked = pick_character(ray, scene, characters, packed, scales, world);
   ASSERT_TRUE(picked);
   EXPECT_EQ(*picked, 1);
   const Ray miss = ray_from({5, 1.4f, 20}, {0, 0, -1});
-  EXPECT_FALSE(crowd::engine::viewer::pick_character(miss, scene, characters, packed, world));
+  EXPECT_FALSE(pick_character(miss, scene, characters, packed, scales, world));
   // From behind (−Z side), the first character is the nearer one.
   const Ray back = ray_from({0.3f, 1.4f, -20}, {0, 0, 1});
-  EXPECT_EQ(crowd::engine::viewer::pick_character(back, scene, characters, packed, world), 0);
+  EXPECT_EQ(pick_character(back, scene, characters, packed, scales, world), 0);
+  // Bones are as thick as drawn: 0.12 m beside the arm misses it at scale 1 and hits it at
+  // three times the bone scale (arm2's radii are 0.035 to 0.05 m).
+  const Ray beside = ray_from({0.3f, 1.52f, 20}, {0, 0, -1});
+  EXPECT_FALSE(pick_character(beside, scene, characters, packed, scales, world));
+  std::fill(scales.begin() + packed[1].first_joint, scales.end(), 3.0f);
+  EXPECT_EQ(pick_character(beside, scene, characters, packed, scales, world), 1);
 }
 
 }  // namespace

@@ -185,7 +185,7 @@ TEST(ViewerWindow, HudEditsRevectorizeTheCurveAndRegenerateTheCrowd) {
   ViewerOptions options;
   options.frames = 24;
   options.script = engine::viewer::parse_input_script(script_text({
-      "2 move 80 244", "2 press left", "3 release left",  // open "Curve and vectorization"
+      "2 move 80 244", "2 press left", "2 release left",  // open "Curve and vectorization" (a quick click)
       "5 move 120 347", "5 press left", "6 move 180 347", "7 move 205 347", "8 release left",  // drag D up
       "10 move 80 244", "10 press left", "11 release left",  // close it
       "12 move 60 221", "12 press left", "13 release left",  // open "Crowd"

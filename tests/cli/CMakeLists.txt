@@ -13,3 +13,5 @@ foreach(name IN LISTS CROWD_CLI_CASES)
                    "${CMAKE_CURRENT_BINARY_DIR}/scratch/${name}" "${PROJECT_SOURCE_DIR}")
   set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${CROWD_GPU_TEST_ENV}" TIMEOUT 300)
 endforeach()
+# These start an X server (xvfb-run -a); one at a time, like tests/viewer's.
+set_tests_properties(cli.view_screenshot cli.view_record_script PROPERTIES RESOURCE_LOCK xvfb)

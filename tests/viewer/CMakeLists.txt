@@ -13,8 +13,10 @@ if(CROWD_XVFB_RUN)
   target_link_libraries(crowd_viewer_window_tests PRIVATE crowd_viewer crowd_gpu_test_main crowd_warnings)
   set_target_properties(crowd_viewer_window_tests PROPERTIES
     CROSSCOMPILING_EMULATOR "${CROWD_XVFB_RUN};-a;-s;-screen 0 1280x720x24")
+  # One X server at a time: `xvfb-run -a` picks a free display number racily when two start
+  # together.
   gtest_discover_tests(crowd_viewer_window_tests TEST_PREFIX "viewer."
-    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 else()
   message(WARNING "xvfb-run not found (Debian: xvfb): the viewer's window tests are not built")
 endif()

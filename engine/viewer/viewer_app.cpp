@@ -488,6 +488,8 @@ ViewerReport ViewerApp::run() {
       }
     }
     frame_ms_smoothed_ = frame_ms_smoothed_ == 0.0 ? wall_ms : 0.9 * frame_ms_smoothed_ + 0.1 * wall_ms;
+    frame_history_[frame_history_next_] = static_cast<float>(wall_ms);
+    frame_history_next_ = (frame_history_next_ + 1) % frame_history_.size();
     const VkExtent2D extent = presenter_->extent();
     const VkExtent2D target = renderer_->target().extent();
     if (extent.width != target.width || extent.height != target.height) {

@@ -148,6 +148,8 @@ class ViewerApp {
   std::array<bool, Presenter::kFramesInFlight> slot_valid_{};
   FrameResult last_result_;
   double frame_ms_smoothed_ = 0.0;
+  std::array<float, 120> frame_history_{};  // wall ms of the last frames, a ring
+  std::size_t frame_history_next_ = 0;
 
   // Picking.
   std::optional<int> picked_;

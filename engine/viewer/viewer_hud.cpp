@@ -117,6 +117,11 @@ void ViewerApp::draw_hud(const FrameResult& last) {
   ImGui::Text("%.1f fps  %.1f ms   %ux%u %s", fps, frame_ms_smoothed_, extent.width, extent.height,
               present_mode_name(presenter_->present_mode()).c_str());
   ImGui::Text("GPU: compute %.2f ms, draw %.2f ms", last.compute_ms, last.render_ms);
+  // The last frames' wall times, oldest on the left, scaled to 1.5 × the slowest (at least 40 ms).
+  const float slowest = *std::max_element(frame_history_.begin(), frame_history_.end());
+  ImGui::PlotLines("##frame_ms", frame_history_.data(), static_cast<int>(frame_history_.size()),
+                   static_cast<int>(frame_history_next_), "frame ms", 0.0f, std::max(40.0f, 1.5f * slowest),
+                   ImVec2(ImGui::GetContentRegionAvail().x, 36.0f));
   ImGui::Text("%u of %zu drawn (%u coarse, %u distant)", last.visible_characters, characters_.size(),
               last.coarse_characters, last.distant_characters);
   ImGui::Text("%u capsules", last.capsules_drawn);

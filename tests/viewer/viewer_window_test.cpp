@@ -185,11 +185,11 @@ TEST(ViewerWindow, HudEditsRevectorizeTheCurveAndRegenerateTheCrowd) {
   ViewerOptions options;
   options.frames = 24;
   options.script = engine::viewer::parse_input_script(script_text({
-      "2 move 80 244", "2 press left", "2 release left",  // open "Curve and vectorization" (a quick click)
-      "5 move 120 347", "5 press left", "6 move 180 347", "7 move 205 347", "8 release left",  // drag D up
-      "10 move 80 244", "10 press left", "11 release left",  // close it
-      "12 move 60 221", "12 press left", "13 release left",  // open "Crowd"
-      "15 move 30 244", "15 press left", "16 move 60 244", "17 release left",  // the count slider
+      "2 move 80 284", "2 press left", "2 release left",  // open "Curve and vectorization" (a quick click)
+      "5 move 120 387", "5 press left", "6 move 180 387", "7 move 205 387", "8 release left",  // drag D up
+      "10 move 80 284", "10 press left", "11 release left",  // close it
+      "12 move 60 261", "12 press left", "13 release left",  // open "Crowd"
+      "15 move 30 284", "15 press left", "16 move 60 284", "17 release left",  // the count slider
   }), "hud.txt");
   retarget::Scene final_scene;
   const auto report = run_viewer(scene, options, 800, 450, [&](ViewerApp& app, engine::Context&) {

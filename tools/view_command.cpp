@@ -3,6 +3,7 @@
 // saves the last one as presented (read back from the swapchain), so it runs under xvfb-run in
 // tests. --script replays input events (engine/viewer/input_script.h) through the same code
 // path as a real mouse and keyboard.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -20,6 +21,9 @@
 
 namespace crowd::tools {
 namespace {
+
+// The largest window (in pixels) opened by default on a software device: 960 x 540.
+constexpr int kSoftwareWindowPixels = 960 * 540;
 
 struct ViewCli {
   std::string scene;
@@ -88,6 +92,17 @@ int run_view(const ViewCli& cli) {
     context_options.instance_extensions = engine::viewer::Window::required_instance_extensions();
     context_options.swapchain = true;
     engine::Context context(engine::options_from_environment(context_options));
+    if (cli.size.empty() && context.facts().is_software() && width * height > kSoftwareWindowPixels) {
+      // A software device presents by copying every pixel through the X server (about 20 ms a
+      // 1280x720 frame on lavapipe): a smaller window is what makes it feel live.
+      const double shrink = std::sqrt(static_cast<double>(kSoftwareWindowPixels) / (static_cast<double>(width) * height));
+      width = static_cast<int>(width * shrink);
+      height = static_cast<int>(height * shrink);
+      std::printf("viewer: %s draws in software: a %dx%d window for a smoother frame rate (--size WxH to choose)\n",
+                  context.facts().name.c_str(), width, height);
+      window.set_size(width, height);
+      window.wait_for_framebuffer(width, height);
+    }
     engine::viewer::ViewerApp app(context, window, std::move(scene), options);
     report = app.run();
   }
@@ -109,7 +124,7 @@ Command add_view_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("view", "Open the real-time viewer: orbit the crowd, edit it live, record a curve with the mouse (R)");
   command->add_option("scene", cli->scene, "Scene file (default: the built-in default scene)");
   command->add_option("--present-mode", cli->present_mode, "fifo (vsync) | mailbox | immediate | fifo-relaxed")->capture_default_str();
-  command->add_option("--size", cli->size, "Window size WxH (default: the scene's render size)");
+  command->add_option("--size", cli->size, "Window size WxH (default: the scene's render size, at most 960x540 pixels on a software device such as lavapipe)");
   command->add_option("--frames", cli->frames, "Close after N presented frames (playback then steps 1/fps per frame)");
   command->add_option("--screenshot", cli->screenshot, "Save the last presented frame (needs --frames) as this PNG");
   command->add_option("--script", cli->script, "Replay input events from this file (format: engine/viewer/input_script.h, README)");

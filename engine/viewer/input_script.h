@@ -10,7 +10,8 @@
 //   FRAME scroll STEPS          wheel steps, positive zooms in
 //   FRAME key NAME [shift]      a key press: a letter, a digit, space, escape, enter, tab, left,
 //                               right, up, down, period, comma, minus, equal, [ or ]
-//   FRAME resize W H            the window is resized to W × H pixels
+//   FRAME resize W H            the window is resized to W × H (screen coordinates: pixels,
+//                               unless the display scales windows)
 //
 // FRAME counts from 0 and never decreases from one line to the next; several events may share a
 // frame and run in file order before that frame is drawn. Errors are InputError "FILE:LINE: ...".

@@ -97,4 +97,12 @@ void Window::poll(std::vector<InputEvent>& events, bool record) {
 
 void Window::wait() { glfwWaitEventsTimeout(0.1); }
 
+void Window::wait_for_framebuffer(int width, int height) {
+  for (int i = 0; i < 100; ++i) {
+    const VkExtent2D e = framebuffer_extent();
+    if (static_cast<int>(e.width) == width && static_cast<int>(e.height) == height) return;
+    glfwWaitEventsTimeout(0.01);
+  }
+}
+
 }  // namespace crowd::engine::viewer

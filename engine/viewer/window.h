@@ -30,6 +30,9 @@ class Window {
   bool should_close() const;
   void request_close();
   void set_size(int width, int height);
+  // Processes window events until the framebuffer is width × height, for at most a second (the
+  // window system applies a resize asynchronously). Events seen meanwhile are kept for poll().
+  void wait_for_framebuffer(int width, int height);
   // Processes pending window events; those that reached the window since the last call are
   // appended to `events` unless `record` is false (a script drives the viewer instead).
   void poll(std::vector<InputEvent>& events, bool record);

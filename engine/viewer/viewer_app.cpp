@@ -189,10 +189,6 @@ void ViewerApp::save_curve() {
 
 void ViewerApp::enter_record_mode(bool on) {
   if (on == record_mode_) return;
-  if (on && !scene_.motion.enabled) {
-    status_ = "recording needs a curve's standard model: this scene has no motion section";
-    return;
-  }
   record_mode_ = on;
   if (!on) {
     if (recorder_ && recorder_->recording()) finish_recording();
@@ -202,7 +198,11 @@ void ViewerApp::enter_record_mode(bool on) {
   }
   const RecordLayout layout = record_layout(characters_, camera_.spec());
   try {
-    recorder_ = std::make_unique<retarget::CurveRecorder>(scene_.motion.curve.model, layout.model_root);
+    // Model-1 is the standard model the scene's curve names; a scene without motion gets the
+    // paper's two-link arm, and its crowd starts moving with the first recording.
+    const retarget::StandardModel model = scene_.motion.enabled ? scene_.motion.curve.model
+                                                                : retarget::StandardModel{"arm2", "arm", {0.3f, 0.25f}};
+    recorder_ = std::make_unique<retarget::CurveRecorder>(model, layout.model_root);
   } catch (const retarget::InputError& error) {
     status_ = error.what();
     record_mode_ = false;
@@ -460,7 +460,8 @@ ViewerReport ViewerApp::run() {
     }
     if (record_mode_ && recorder_ && recorder_->recording()) {
       record_sample();
-    } else if (record_mode_ && recorder_ && scene_.motion.curve.model.skeleton == recorder_->model().skeleton) {
+    } else if (record_mode_ && recorder_ && scene_.motion.enabled &&
+               scene_.motion.curve.model.skeleton == recorder_->model().skeleton) {
       // Between recordings Model-1 plays the curve the crowd follows, at the crowd's clock.
       recorder_->follow(retarget::sample_vector_curve(scene_.motion.curve, static_cast<float>(scene_time_),
                                                       scene_.motion.playback));

@@ -406,6 +406,27 @@ void ViewerApp::reset_picked_facts() {
     picked_ratios_.push_back(renderer_->motion().make_drive(character, d).ratio);
 }
 
+void ViewerApp::time_passes() {
+  // As `crowd bench` does: the compute pass stopped after each pass in turn, median of 9 runs
+  // after 2 left out, each pass the difference of successive medians (clamped at 0: at small
+  // crowds the noise is larger than a pass). Between frames: the GPU is idle first, and
+  // readback slot 0 (whose timestamps time_compute uses) is read again only after a new frame.
+  context_.wait_idle();
+  slot_valid_[0] = false;
+  const int frame = static_cast<int>(std::lround(scene_time_ * scene_.render.fps));
+  const std::uint32_t stages[] = {kStageRestPose, kStageMapping, kStageIk, kStageFull};
+  std::array<double, 4> medians{};
+  for (std::size_t s = 0; s < 4; ++s) {
+    for (int warm = 0; warm < 2; ++warm) renderer_->time_compute(frame, stages[s]);
+    std::array<double, 9> runs{};
+    for (double& r : runs) r = renderer_->time_compute(frame, stages[s]);
+    std::sort(runs.begin(), runs.end());
+    medians[s] = runs[4];
+  }
+  pass_ms_ = std::array<double, 4>{medians[0], std::max(0.0, medians[1] - medians[0]),
+                                   std::max(0.0, medians[2] - medians[1]), std::max(0.0, medians[3] - medians[2])};
+}
+
 void ViewerApp::sample_picked() {
   if (!picked_ || !scene_.motion.enabled) return;
   const auto& packed = renderer_->data().characters[static_cast<std::size_t>(*picked_)];
@@ -441,6 +462,10 @@ ViewerReport ViewerApp::run() {
       pending_overlays_ = false;
       update_overlays();
       renderer_->rebuild_overlays();
+    }
+    if (pending_pass_timing_) {
+      pending_pass_timing_ = false;
+      time_passes();
     }
 
     // Events left over from the last frame come first: handling stops at an edit that rebuilds the

@@ -109,6 +109,7 @@ class ViewerApp {
   void step(float frames);
   glm::vec2 window_pixel_scale() const;  // framebuffer pixels per window coordinate
   void sample_picked();
+  void time_passes();
   void reset_picked_facts();  // ratios from the current renderer, statistics from zero
   bool over_hud(glm::vec2 position) const;
   void draw_hud(const FrameResult& last);
@@ -135,6 +136,8 @@ class ViewerApp {
   std::vector<InputEvent> carried_events_;  // not yet handled when an edit asked for a rebuild
   bool hud_visible_ = true;
   bool pending_rebuild_ = false, pending_revectorize_ = false, pending_overlays_ = false;
+  bool pending_pass_timing_ = false;
+  std::optional<std::array<double, 4>> pass_ms_;  // rest pose, mapping, IK, pose + instances
   std::optional<OrbitCamera> camera_before_record_;
   std::chrono::steady_clock::time_point start_time_;
 

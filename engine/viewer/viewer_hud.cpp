@@ -117,6 +117,7 @@ void ViewerApp::draw_hud(const FrameResult& last) {
   ImGui::Text("%.1f fps  %.1f ms   %ux%u %s", fps, frame_ms_smoothed_, extent.width, extent.height,
               present_mode_name(presenter_->present_mode()).c_str());
   ImGui::Text("GPU: compute %.2f ms, draw %.2f ms", last.compute_ms, last.render_ms);
+
   // The last frames' wall times, oldest on the left, scaled to 1.5 × the slowest (at least 40 ms).
   const float slowest = *std::max_element(frame_history_.begin(), frame_history_.end());
   ImGui::PlotLines("##frame_ms", frame_history_.data(), static_cast<int>(frame_history_.size()),
@@ -205,6 +206,17 @@ void ViewerApp::draw_hud(const FrameResult& last) {
     changed |= ImGui::Checkbox("reach spheres", &show_reach_);
     if (changed) pending_overlays_ = true;
     ImGui::TextDisabled(picked_ ? "drawn for the picked character" : "drawn for the scene's overlay characters; click one");
+  }
+
+  if (ImGui::CollapsingHeader("Compute passes")) {
+    // Measured on demand, as `crowd bench` does: timing each pass stalls the frame loop briefly.
+    if (ImGui::Button("Time them")) pending_pass_timing_ = true;
+    if (pass_ms_) {
+      ImGui::Text("rest pose   %.3f ms", (*pass_ms_)[0]);
+      ImGui::Text("mapping     %.3f ms", (*pass_ms_)[1]);
+      ImGui::Text("IK          %.3f ms", (*pass_ms_)[2]);
+      ImGui::Text("pose, bones %.3f ms", (*pass_ms_)[3]);
+    }
   }
 
   if (picked_ && ImGui::CollapsingHeader("Picked character", ImGuiTreeNodeFlags_DefaultOpen)) {

@@ -214,17 +214,10 @@ void CrowdRenderer::create_pipelines() {
   pipeline_layout_ = create_pipeline_layout(context_, std::span(&set_layout, 1), 0, "crowd.pipeline_layout");
 
   pose_pipeline_ = create_compute_pipeline(context_, "crowd_pose.comp", pipeline_layout_.get(), "crowd.pose");
-  GraphicsPipelineDesc ground;
-  ground.vertex_shader = "ground.vert";
-  ground.fragment_shader = "ground.frag";
-  ground.layout = pipeline_layout_.get();
-  ground.color_format = RenderTarget::kColorFormat;
-  ground.depth_format = RenderTarget::kDepthFormat;
-  ground_pipeline_ = create_graphics_pipeline(context_, ground, "crowd.ground");
-  GraphicsPipelineDesc capsule = ground;
-  capsule.vertex_shader = "capsule.vert";
-  capsule.fragment_shader = "capsule.frag";
-  capsule_pipeline_ = create_graphics_pipeline(context_, capsule, "crowd.capsules");
+  ground_pipeline_ = create_graphics_pipeline(
+      context_, RenderTarget::pipeline_desc("ground.vert", "ground.frag", pipeline_layout_.get()), "crowd.ground");
+  capsule_pipeline_ = create_graphics_pipeline(
+      context_, RenderTarget::pipeline_desc("capsule.vert", "capsule.frag", pipeline_layout_.get()), "crowd.capsules");
 }
 
 void CrowdRenderer::create_descriptors() {

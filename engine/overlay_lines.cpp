@@ -136,12 +136,7 @@ OverlayLines::OverlayLines(const Context& context, const retarget::Scene& scene,
                      MemoryUse::DeviceLocal, "crowd.overlay_lines");
   if (!lines.empty()) upload(context, vertices_, std::as_bytes(std::span(lines)));
   layout_ = create_pipeline_layout(context, std::span(&set_layout, 1), sizeof(VkDeviceAddress), "crowd.overlay_layout");
-  GraphicsPipelineDesc desc;
-  desc.vertex_shader = "overlay_line.vert";
-  desc.fragment_shader = "overlay_line.frag";
-  desc.layout = layout_.get();
-  desc.color_format = RenderTarget::kColorFormat;
-  desc.depth_format = RenderTarget::kDepthFormat;
+  GraphicsPipelineDesc desc = RenderTarget::pipeline_desc("overlay_line.vert", "overlay_line.frag", layout_.get());
   desc.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
   desc.depth_write = false;
   pipeline_ = create_graphics_pipeline(context, desc, "crowd.overlay_lines");

@@ -5,12 +5,14 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 
 #include <vulkan/vulkan.h>
 
 #include "engine/buffer.h"
 #include "engine/context.h"
 #include "engine/image.h"
+#include "engine/pipeline.h"
 
 namespace crowd::engine {
 
@@ -20,6 +22,18 @@ class RenderTarget {
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
   RenderTarget(const Context& context, VkExtent2D extent, const std::string& debug_name);
+
+  // A pipeline description that draws into this kind of target (its colour and depth formats).
+  static GraphicsPipelineDesc pipeline_desc(std::string vertex_shader, std::string fragment_shader,
+                                            VkPipelineLayout layout) {
+    GraphicsPipelineDesc desc;
+    desc.vertex_shader = std::move(vertex_shader);
+    desc.fragment_shader = std::move(fragment_shader);
+    desc.layout = layout;
+    desc.color_format = kColorFormat;
+    desc.depth_format = kDepthFormat;
+    return desc;
+  }
 
   VkExtent2D extent() const { return color_.extent(); }
 

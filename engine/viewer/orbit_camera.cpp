@@ -52,8 +52,14 @@ void OrbitCamera::frame(glm::vec3 center, float radius, float aspect) {
   distance_ = std::clamp(1.05f * radius / std::sin(half_fov), kMinDistance, 0.9f * far_);
 }
 
+std::optional<glm::vec2> project_to_pixel(const glm::mat4& view_projection, glm::vec3 p, glm::vec2 size) {
+  const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
+  if (clip.w <= 1e-4f) return std::nullopt;
+  return (0.5f * glm::vec2(clip) / clip.w + 0.5f) * size;  // Vulkan clip space: y down
+}
+
 Ray pixel_ray(const retarget::CameraSpec& camera, glm::vec2 pixel, glm::vec2 size) {
-  const auto m = camera_matrices(camera, size.x / std::max(1.0f, size.y));
+  const auto m = camera_matrices(camera, aspect_of(size));
   const glm::mat4 inverse = glm::inverse(m.view_projection);
   // Vulkan clip space: y down, depth 0 (near) … 1 (far).
   const glm::vec2 ndc(2.0f * pixel.x / size.x - 1.0f, 2.0f * pixel.y / size.y - 1.0f);

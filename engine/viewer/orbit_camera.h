@@ -1,6 +1,8 @@
 // The viewer's camera: orbits a target point at a distance, with yaw about +Y and pitch above
 // the ground plane. Pure math (no window), so it is tested without a display.
 #pragma once
+#include <optional>
+
 #include <glm/glm.hpp>
 
 #include "retarget/scene.h"
@@ -18,7 +20,6 @@ class OrbitCamera {
   explicit OrbitCamera(const retarget::CameraSpec& spec);
 
   retarget::CameraSpec spec() const;
-  glm::vec3 target() const { return target_; }
   float distance() const { return distance_; }
 
   // Turns the view about the target (rad). Pitch stays within ±kMaxPitch so the view never flips.
@@ -41,6 +42,13 @@ class OrbitCamera {
   float pitch_;
   float fov_y_, near_, far_;
 };
+
+// Width over height of a view of `size` (a zero height counts as 1).
+inline float aspect_of(glm::vec2 size) { return size.x / (size.y > 0.0f ? size.y : 1.0f); }
+
+// Where world point `p` appears in a view of `size` (origin top left, the units of `size`), or
+// nullopt when it is behind the eye.
+std::optional<glm::vec2> project_to_pixel(const glm::mat4& view_projection, glm::vec3 p, glm::vec2 size);
 
 // The ray from the eye through window pixel `pixel` (origin top left) of a viewport of `size`.
 Ray pixel_ray(const retarget::CameraSpec& camera, glm::vec2 pixel, glm::vec2 size);

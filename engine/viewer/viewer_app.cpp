@@ -76,13 +76,7 @@ float ViewerApp::clock_seconds() const {
   return std::chrono::duration<float>(std::chrono::steady_clock::now() - start_time_).count();
 }
 
-glm::vec2 ViewerApp::viewport() const {
-  // The window's framebuffer now, which the next frame is drawn at (the swapchain may still
-  // have the old size on the frame of a resize).
-  VkExtent2D e = window_.framebuffer_extent();
-  if (e.width == 0 || e.height == 0) e = presenter_->extent();
-  return {static_cast<float>(e.width), static_cast<float>(e.height)};
-}
+glm::vec2 ViewerApp::viewport() const { return view_size_; }
 
 // --- crowd and curve edits ---------------------------------------------------------------------
 
@@ -215,7 +209,7 @@ void ViewerApp::enter_record_mode(bool on) {
 
 void ViewerApp::record_sample() {
   glm::vec3 hit;
-  const Ray ray = pixel_ray(camera_.spec(), mouse_.position * window_pixel_scale(), viewport());
+  const Ray ray = pixel_ray(camera_.spec(), mouse_.position, viewport());
   if (intersect_plane(ray, recorder_->chain_root(), recorder_->plane_normal(), hit))
     recorder_->sample(hit, clock_seconds());
 }
@@ -249,24 +243,16 @@ void ViewerApp::finish_recording() {
 
 // --- input -------------------------------------------------------------------------------------
 
-glm::vec2 ViewerApp::window_pixel_scale() const {
-  int w = 0, h = 0;
-  glfwGetWindowSize(window_.get(), &w, &h);
-  const glm::vec2 size = viewport();
-  return {w > 0 ? size.x / static_cast<float>(w) : 1.0f, h > 0 ? size.y / static_cast<float>(h) : 1.0f};
-}
-
 void ViewerApp::apply(const InputEvent& event) {
   switch (event.kind) {
     case InputKind::Move: on_move(event.position); break;
     case InputKind::PlaneMove:
       if (record_mode_ && recorder_) {
         // The same path as a real mouse: to the pixel where the plane point appears.
-        const glm::vec2 size = viewport();
-        const auto m = camera_matrices(camera_.spec(), size.x / std::max(1.0f, size.y));
-        const glm::vec4 clip = m.view_projection *
-                               glm::vec4(recorder_->chain_root() + glm::vec3(event.position, 0.0f), 1.0f);
-        if (clip.w > 0.0f) on_move((0.5f * glm::vec2(clip) / clip.w + 0.5f) * size / window_pixel_scale());
+        const auto m = camera_matrices(camera_.spec(), aspect_of(viewport()));
+        if (const auto pixel = project_to_pixel(
+                m.view_projection, recorder_->chain_root() + glm::vec3(event.position, 0.0f), viewport()))
+          on_move(*pixel);
       }
       break;
     case InputKind::Press: on_press(event); break;
@@ -329,7 +315,7 @@ void ViewerApp::on_move(glm::vec2 position) {
   const bool pan = (mouse_.buttons & ((1u << kMouseRight) | (1u << kMouseMiddle))) || (left && mouse_.shift);
   if (record_mode_ && left && !mouse_.shift) return;  // recording: sampled once per frame
   if (pan)
-    camera_.pan(delta * window_pixel_scale(), viewport().y);
+    camera_.pan(delta, viewport().y);
   else if (left)
     camera_.orbit(-delta.x * kOrbitRadiansPerPixel, delta.y * kOrbitRadiansPerPixel);
 }
@@ -374,20 +360,18 @@ void ViewerApp::frame_crowd() {
   glm::vec3 center;
   float radius;
   crowd_sphere(characters_, center, radius);
-  const glm::vec2 size = viewport();
-  camera_.frame(center, radius, size.x / std::max(1.0f, size.y));
+  camera_.frame(center, radius, aspect_of(viewport()));
 }
 
 void ViewerApp::frame_picked() {
   if (!picked_) return;
   const auto& c = characters_[static_cast<std::size_t>(*picked_)];
-  const glm::vec2 size = viewport();
   // A standing character is about 1.8 m × its scale; its arms reach about as far sideways.
-  camera_.frame(c.position + glm::vec3(0.0f, 1.0f * c.scale, 0.0f), 1.3f * c.scale, size.x / std::max(1.0f, size.y));
+  camera_.frame(c.position + glm::vec3(0.0f, 1.0f * c.scale, 0.0f), 1.3f * c.scale, aspect_of(viewport()));
 }
 
 void ViewerApp::pick(glm::vec2 position) {
-  const Ray ray = pixel_ray(camera_.spec(), position * window_pixel_scale(), viewport());
+  const Ray ray = pixel_ray(camera_.spec(), position, viewport());
   const std::vector<glm::vec3> joints = renderer_->read_joint_positions();
   picked_ = pick_character(ray, scene_, characters_, renderer_->data().characters, renderer_->data().bone_scales, joints);
   reset_picked_facts();
@@ -473,6 +457,7 @@ ViewerReport ViewerApp::run() {
     std::vector<InputEvent> events = std::move(carried_events_);
     carried_events_.clear();
     window_.poll(events, !scripted);
+    view_size_ = window_.size();  // once a frame: every pointer position is in these units
     while (next_event < options_.script.size() && options_.script[next_event].frame <= presented_)
       events.push_back(options_.script[next_event++].event);
     mouse_.wheel = 0.0f;

@@ -107,7 +107,6 @@ class ViewerApp {
   retarget::VectorCurveOptions vectorize_options(const retarget::RawCurve& raw) const;
   void save_curve();
   void step(float frames);
-  glm::vec2 window_pixel_scale() const;  // framebuffer pixels per window coordinate
   void sample_picked();
   void time_passes();
   void reset_picked_facts();  // ratios from the current renderer, statistics from zero
@@ -115,6 +114,8 @@ class ViewerApp {
   void draw_hud(const FrameResult& last);
   void draw_model_overlay();
   float clock_seconds() const;
+  // The window's size in window coordinates, the units of every pointer position (GLFW's and
+  // ImGui's), read once a frame; framebuffer pixels may differ on a scaled display.
   glm::vec2 viewport() const;
 
   Context& context_;
@@ -144,6 +145,7 @@ class ViewerApp {
   // Playback.
   double scene_time_ = 0.0;
   float last_frame_seconds_ = 0.0f;
+  glm::vec2 view_size_{1.0f, 1.0f};
   float speed_ = 1.0f;
   bool paused_ = false;
   int presented_ = 0;

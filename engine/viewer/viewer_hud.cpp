@@ -14,16 +14,6 @@
 namespace crowd::engine::viewer {
 namespace {
 
-// World point to window pixels; false behind the eye.
-bool project(const glm::mat4& view_projection, glm::vec2 size, glm::vec2 pixel_scale, glm::vec3 p, ImVec2& out) {
-  const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
-  if (clip.w <= 1e-4f) return false;
-  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-  const glm::vec2 pixel = (0.5f * ndc + 0.5f) * size / pixel_scale;
-  out = ImVec2(pixel.x, pixel.y);
-  return true;
-}
-
 // Edits a distribution in place; true when an edit was finished (slider released).
 bool edit_distribution(const char* label, retarget::Distribution& d, float lowest, float highest) {
   bool done = false;
@@ -53,12 +43,15 @@ bool edit_distribution(const char* label, retarget::Distribution& d, float lowes
 }  // namespace
 
 void ViewerApp::draw_model_overlay() {
-  const glm::vec2 size = viewport();
-  const glm::vec2 scale = window_pixel_scale();
-  const auto matrices = camera_matrices(camera_.spec(), size.x / std::max(1.0f, size.y));
+  const glm::vec2 size = viewport();  // window coordinates, which ImGui draws in
+  const auto matrices = camera_matrices(camera_.spec(), aspect_of(size));
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const glm::vec3 root = recorder_->chain_root();
-  const auto to_screen = [&](glm::vec3 p, ImVec2& out) { return project(matrices.view_projection, size, scale, p, out); };
+  const auto to_screen = [&](glm::vec3 p, ImVec2& out) {
+    const auto pixel = project_to_pixel(matrices.view_projection, p, size);
+    if (pixel) out = ImVec2(pixel->x, pixel->y);
+    return pixel.has_value();
+  };
   // Pixels per metre at Model-1, for line widths that shrink with distance.
   ImVec2 a, b;
   float pixels_per_metre = 100.0f;

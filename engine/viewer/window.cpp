@@ -79,6 +79,12 @@ VkSurfaceKHR Window::create_surface(VkInstance instance) const {
   return surface;
 }
 
+glm::vec2 Window::size() const {
+  int width = 0, height = 0;
+  glfwGetWindowSize(window_, &width, &height);
+  return {static_cast<float>(width), static_cast<float>(height)};
+}
+
 VkExtent2D Window::framebuffer_extent() const {
   int width = 0, height = 0;
   glfwGetFramebufferSize(window_, &width, &height);

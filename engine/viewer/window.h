@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <vulkan/vulkan.h>
 
 #include "engine/viewer/input_events.h"
@@ -25,6 +26,8 @@ class Window {
 
   GLFWwindow* get() const { return window_; }
   VkSurfaceKHR create_surface(VkInstance instance) const;
+  // The window's size in screen coordinates (the units of cursor positions).
+  glm::vec2 size() const;
   // Framebuffer pixels; 0 × 0 while minimised.
   VkExtent2D framebuffer_extent() const;
   bool should_close() const;

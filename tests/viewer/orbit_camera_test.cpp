@@ -85,14 +85,17 @@ TEST(PixelRay, ThroughTheCentreIsTheViewAxisAndThroughAProjectionHitsThePoint) {
   expect_near(centre.direction, glm::normalize(camera.target - camera.position), 1e-5f, "centre ray");
   const auto m = crowd::engine::camera_matrices(camera, size.x / size.y);
   const glm::vec3 point(1.5f, 0.2f, -2.0f);
-  const glm::vec4 clip = m.view_projection * glm::vec4(point, 1.0f);
-  const glm::vec2 pixel = (0.5f * glm::vec2(clip) / clip.w + 0.5f) * size;
+  const auto projected = crowd::engine::viewer::project_to_pixel(m.view_projection, point, size);
+  ASSERT_TRUE(projected);
+  const glm::vec2 pixel = *projected;
   const auto ray = crowd::engine::viewer::pixel_ray(camera, pixel, size);
   const glm::vec3 to_point = point - ray.origin;
   EXPECT_LT(glm::length(to_point - glm::dot(to_point, ray.direction) * ray.direction), 1e-4f);
   glm::vec3 hit;
   ASSERT_TRUE(crowd::engine::viewer::intersect_plane(ray, point, {0, 0, 1}, hit));
   expect_near(hit, point, 1e-4f, "plane hit");
+  EXPECT_FALSE(crowd::engine::viewer::project_to_pixel(m.view_projection, 2.0f * camera.position - camera.target, size))
+      << "a point behind the eye";
   EXPECT_FALSE(crowd::engine::viewer::intersect_plane(ray, camera.position + 10.0f * (camera.position - point),
                                                       glm::normalize(camera.position - point), hit))
       << "a plane behind the eye";

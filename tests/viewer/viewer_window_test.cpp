@@ -70,9 +70,8 @@ std::string script_text(const std::vector<std::string>& lines) {
 
 // Window pixel of a world point in a view of `size`.
 glm::vec2 project(const retarget::CameraSpec& camera, glm::vec2 size, glm::vec3 p) {
-  const auto m = engine::camera_matrices(camera, size.x / size.y);
-  const glm::vec4 clip = m.view_projection * glm::vec4(p, 1.0f);
-  return (0.5f * glm::vec2(clip) / clip.w + 0.5f) * size;
+  const auto m = engine::camera_matrices(camera, engine::viewer::aspect_of(size));
+  return engine::viewer::project_to_pixel(m.view_projection, p, size).value();
 }
 
 std::string move_to(int frame, glm::vec2 pixel) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <initializer_list>
+#include <stdexcept>
 #include <string>
 
 #include <glm/gtc/packing.hpp>
@@ -367,8 +368,8 @@ void CrowdRenderer::record(VkCommandBuffer cmd, std::uint32_t slot, bool copy_to
 }
 
 template <typename T>
-std::vector<T> CrowdRenderer::read_back(const Buffer& buffer, Buffer& readback, std::uint64_t count,
-                                        const char* name) const {
+std::vector<T> CrowdRenderer::read_back(const Buffer& buffer, Buffer& readback, std::uint64_t first,
+                                        std::uint64_t count, const char* name) const {
   std::vector<T> values(count);
   const VkDeviceSize bytes = count * sizeof(T);
   if (bytes == 0) return values;
@@ -376,7 +377,7 @@ std::vector<T> CrowdRenderer::read_back(const Buffer& buffer, Buffer& readback, 
   OneTimeCommands commands(context_, name);
   memory_barrier(commands.get(), {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
                  {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
-  const VkBufferCopy region{0, 0, bytes};
+  const VkBufferCopy region{first * sizeof(T), 0, bytes};
   vkCmdCopyBuffer(commands.get(), buffer.get(), readback.get(), 1, &region);
   copies_to_host_barrier(commands.get());
   commands.submit_and_wait();
@@ -398,8 +399,8 @@ std::uint64_t CrowdRenderer::device_bytes() const {
 }
 
 std::vector<glm::vec3> CrowdRenderer::read_joint_positions() const {
-  const auto joints = read_back<gpu::vec4>(joints_world_buffer_, joints_readback_, data_.joint_count,
-                                                "crowd.joints_world.readback");
+  const auto joints = read_back<gpu::vec4>(joints_world_buffer_, joints_readback_, 0, data_.joint_count,
+                                           "crowd.joints_world.readback");
   std::vector<glm::vec3> positions;
   positions.reserve(joints.size());
   for (const auto& p : joints) positions.emplace_back(p);
@@ -407,7 +408,14 @@ std::vector<glm::vec3> CrowdRenderer::read_joint_positions() const {
 }
 
 std::vector<gpu::DriveResultGpu> CrowdRenderer::read_drive_results() const {
-  return read_back<gpu::DriveResultGpu>(drive_result_buffer_, drive_results_readback_, data_.drive_count,
+  return read_drive_results(0, data_.drive_count);
+}
+
+std::vector<gpu::DriveResultGpu> CrowdRenderer::read_drive_results(std::uint64_t first, std::uint64_t count) const {
+  if (first > data_.drive_count || count > data_.drive_count - first)
+    throw std::out_of_range("read_drive_results: drives " + std::to_string(first) + " + " + std::to_string(count) +
+                            " of " + std::to_string(data_.drive_count));
+  return read_back<gpu::DriveResultGpu>(drive_result_buffer_, drive_results_readback_, first, count,
                                         "crowd.drive_results.readback");
 }
 

@@ -104,6 +104,8 @@ class CrowdRenderer {
   std::vector<glm::vec3> read_joint_positions() const;
   // Every drive's target, error and status after the last frame (data().characters[c].first_drive).
   std::vector<gpu::DriveResultGpu> read_drive_results() const;
+  // Drives first … first + count − 1 only (one character's, for the viewer's picked character).
+  std::vector<gpu::DriveResultGpu> read_drive_results(std::uint64_t first, std::uint64_t count) const;
 
  private:
   void create_buffers();
@@ -113,7 +115,8 @@ class CrowdRenderer {
   void record(VkCommandBuffer cmd, std::uint32_t slot, bool copy_to_host);
   void record_compute(VkCommandBuffer cmd);
   template <typename T>
-  std::vector<T> read_back(const Buffer& buffer, Buffer& readback, std::uint64_t count, const char* name) const;
+  std::vector<T> read_back(const Buffer& buffer, Buffer& readback, std::uint64_t first, std::uint64_t count,
+                           const char* name) const;
 
   Context& context_;
   const retarget::Scene& scene_;

@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdio>
 #include <memory>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 
@@ -20,9 +21,11 @@ inline void add_gpu_options(CLI::App& command, GpuOptions& options) {
 
 // Opens the device. `log` outlives the context, so that the verdict can include what validation
 // reports while the device and instance are destroyed (leaked objects, wrong destruction order).
+// `base` carries what a subcommand needs beyond that (the viewer: presentation).
 inline std::unique_ptr<engine::Context> open_context(const GpuOptions& options,
-                                                     std::shared_ptr<engine::ValidationLog> log) {
-  engine::ContextOptions context_options;
+                                                     std::shared_ptr<engine::ValidationLog> log,
+                                                     engine::ContextOptions base = {}) {
+  engine::ContextOptions context_options = std::move(base);
   context_options.validation = options.validate;
   context_options.device_filter = options.device;
   context_options.validation_log = std::move(log);

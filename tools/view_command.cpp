@@ -74,7 +74,6 @@ int run_view(const ViewCli& cli) {
       throw retarget::InputError("--characters: this scene places its characters in characters.list; edit the list instead");
     scene.characters.count = *cli.characters;
     std::erase_if(scene.overlays.characters, [&](int c) { return c >= *cli.characters; });
-    if (scene.overlays.characters.empty()) scene.overlays.stored_curve = false;
   }
   options.hud = !cli.no_hud;
   // With --frames a run is a fixed sequence (tests, captures); otherwise playback follows the clock.
@@ -85,13 +84,11 @@ int run_view(const ViewCli& cli) {
   engine::viewer::ViewerReport report;
   {
     engine::viewer::Window window("VectorCrowd — " + scene.name, width, height);
-    engine::ContextOptions context_options;
-    context_options.validation = cli.gpu.validate;
-    context_options.device_filter = cli.gpu.device;
-    context_options.validation_log = log;
-    context_options.instance_extensions = engine::viewer::Window::required_instance_extensions();
-    context_options.swapchain = true;
-    engine::Context context(engine::options_from_environment(context_options));
+    engine::ContextOptions presentable;
+    presentable.instance_extensions = engine::viewer::Window::required_instance_extensions();
+    presentable.swapchain = true;
+    const auto context_owner = open_context(cli.gpu, log, std::move(presentable));
+    engine::Context& context = *context_owner;
     if (cli.size.empty() && context.facts().is_software() && width * height > kSoftwareWindowPixels) {
       // A software device presents by copying every pixel through the X server (about 20 ms a
       // 1280x720 frame on lavapipe): a smaller window is what makes it feel live.

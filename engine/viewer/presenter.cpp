@@ -158,21 +158,22 @@ std::optional<Presenter::Frame> Presenter::begin_frame() {
   return frame;
 }
 
-void Presenter::blit(const Frame& frame, VkImage source, VkExtent2D source_extent) {
+void Presenter::blit(const Frame& frame, VkImage source) {
   const VkImage image = swapchain_->image(frame.image);
   // After the acquire semaphore (waited for at the blit stage); the old contents are discarded.
   image_barrier(frame.cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, {VK_PIPELINE_STAGE_2_BLIT_BIT, 0},
                 {VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
+  // A blit, not a copy: it reorders the channels (RGBA target, BGRA swapchain) at the same size.
   const VkExtent2D extent = swapchain_->extent();
+  const VkOffset3D corner{static_cast<std::int32_t>(extent.width), static_cast<std::int32_t>(extent.height), 1};
   VkImageBlit region{};
   region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.srcOffsets[1] = {static_cast<std::int32_t>(source_extent.width), static_cast<std::int32_t>(source_extent.height), 1};
+  region.srcOffsets[1] = corner;
   region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.dstOffsets[1] = {static_cast<std::int32_t>(extent.width), static_cast<std::int32_t>(extent.height), 1};
-  const bool same = source_extent.width == extent.width && source_extent.height == extent.height;
+  region.dstOffsets[1] = corner;
   vkCmdBlitImage(frame.cmd, source, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                 1, &region, same ? VK_FILTER_NEAREST : VK_FILTER_LINEAR);
+                 1, &region, VK_FILTER_NEAREST);
 }
 
 void Presenter::begin_overlay_pass(const Frame& frame) {

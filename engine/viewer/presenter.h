@@ -4,7 +4,7 @@
 //
 //   begin_frame: wait for the slot's previous frame, acquire an image
 //   (caller records the crowd into the offscreen target)
-//   blit: offscreen colour → swapchain image (scaled when the sizes differ)
+//   blit: offscreen colour (the caller keeps it at the swapchain's extent) → swapchain image
 //   begin_overlay_pass / end_overlay_pass: the HUD's render pass on the swapchain image
 //   end_frame: optional screenshot copy, submit, present
 //
@@ -44,8 +44,8 @@ class Presenter {
   // nullopt while the window is minimised or when the swapchain had to be rebuilt (skip drawing).
   // After it returns, the slot's previous results (the caller's readbacks) are complete.
   std::optional<Frame> begin_frame();
-  // Copies `source` (TRANSFER_SRC_OPTIMAL, sRGB colour of `source_extent`) over the whole image.
-  void blit(const Frame& frame, VkImage source, VkExtent2D source_extent);
+  // Copies `source` (TRANSFER_SRC_OPTIMAL, sRGB colour of the swapchain's extent) to the image.
+  void blit(const Frame& frame, VkImage source);
   // The overlay render pass on the image (load, then present layout); draw the HUD in between.
   void begin_overlay_pass(const Frame& frame);
   void end_overlay_pass(const Frame& frame);

@@ -69,12 +69,10 @@ Swapchain::Swapchain(const Context& context, VkSurfaceKHR surface, VkPresentMode
 
 Swapchain::~Swapchain() {
   context_.wait_idle();
-  destroy_views();
+  views_.clear();
   if (swapchain_) vkDestroySwapchainKHR(context_.device(), swapchain_, nullptr);
   vkDestroySurfaceKHR(context_.instance(), surface_, nullptr);
 }
-
-void Swapchain::destroy_views() { views_.clear(); }
 
 bool Swapchain::recreate(VkExtent2D wanted) {
   context_.wait_idle();
@@ -110,7 +108,7 @@ bool Swapchain::recreate(VkExtent2D wanted) {
   info.oldSwapchain = swapchain_;
   VkSwapchainKHR created = VK_NULL_HANDLE;
   CROWD_VK(vkCreateSwapchainKHR(context_.device(), &info, nullptr, &created));
-  destroy_views();
+  views_.clear();
   if (swapchain_) vkDestroySwapchainKHR(context_.device(), swapchain_, nullptr);
   swapchain_ = created;
   context_.name(swapchain_, "viewer.swapchain");

@@ -48,8 +48,6 @@ class Swapchain {
   bool present(VkSemaphore wait, std::uint32_t index);
 
  private:
-  void destroy_views();
-
   const Context& context_;
   VkSurfaceKHR surface_;
   VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;

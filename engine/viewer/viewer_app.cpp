@@ -141,12 +141,11 @@ void ViewerApp::install_curve(retarget::BuiltVectorCurve built, const std::optio
   pending_rebuild_ = true;
 }
 
-retarget::VectorCurveOptions ViewerApp::vectorize_options(const retarget::RawCurve& raw) const {
+retarget::VectorCurveOptions ViewerApp::vectorize_options() const {
   retarget::VectorCurveOptions options;
   options.vectorize.chord_ratio.k = k_;
   options.vectorize.chord_ratio.threshold = threshold_;
   options.vectorize.distance = distance_;
-  (void)raw;
   return options;
 }
 
@@ -156,7 +155,7 @@ void ViewerApp::revectorize() {
     return;
   }
   try {
-    retarget::VectorCurveOptions options = vectorize_options(*scene_.motion.samples);
+    retarget::VectorCurveOptions options = vectorize_options();
     // The stored curve's surface kind and grid cells stay: only the vectorization changes.
     options.surface.force = scene_.motion.curve.surface.kind;
     options.grid_rows = scene_.motion.curve.grid.rows;
@@ -217,7 +216,7 @@ void ViewerApp::record_sample() {
 void ViewerApp::finish_recording() {
   try {
     retarget::RawCurve raw = recorder_->end();
-    retarget::VectorCurveOptions options = vectorize_options(raw);
+    retarget::VectorCurveOptions options = vectorize_options();
     auto built = retarget::build_vector_curve(raw, options);
     last_samples_ = raw.points;
     last_polyline_.clear();
@@ -415,9 +414,7 @@ void ViewerApp::sample_picked() {
   if (!picked_ || !scene_.motion.enabled) return;
   const auto& packed = renderer_->data().characters[static_cast<std::size_t>(*picked_)];
   const std::size_t count = renderer_->motion().drives(characters_[static_cast<std::size_t>(*picked_)].kind).size();
-  const auto results = renderer_->read_drive_results();
-  for (std::size_t d = 0; d < count && packed.first_drive + d < results.size(); ++d) {
-    const auto& r = results[packed.first_drive + d];
+  for (const auto& r : renderer_->read_drive_results(packed.first_drive, count)) {
     picked_error_sum_ += r.error;
     picked_error_max_ = std::max(picked_error_max_, static_cast<double>(r.error));
     picked_clamped_ += r.clamped ? 1 : 0;
@@ -510,13 +507,13 @@ ViewerReport ViewerApp::run() {
     last_frame_seconds_ = static_cast<float>(scene_time_);
     renderer_->record_frame(frame->cmd, last_frame_seconds_, frame->slot);
     slot_valid_[frame->slot] = true;
-    presenter_->blit(*frame, renderer_->target().color_image(), renderer_->target().extent());
+    presenter_->blit(*frame, renderer_->target().color_image());
     presenter_->begin_overlay_pass(*frame);
     if (hud_) {
       hud_->new_frame(mouse_.position, mouse_.buttons | mouse_.pressed, mouse_.wheel);
       mouse_.pressed = 0;
       if (record_mode_) draw_model_overlay();
-      if (hud_visible_) draw_hud(last_result_);
+      if (hud_visible_) draw_hud();
       hud_->render(frame->cmd);
     }
     presenter_->end_overlay_pass(*frame);

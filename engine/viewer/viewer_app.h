@@ -104,14 +104,14 @@ class ViewerApp {
   void revectorize();
   void install_curve(retarget::BuiltVectorCurve built, const std::optional<retarget::RawCurve>& samples,
                      const std::string& source);
-  retarget::VectorCurveOptions vectorize_options(const retarget::RawCurve& raw) const;
+  retarget::VectorCurveOptions vectorize_options() const;  // the HUD's k, threshold and D
   void save_curve();
   void step(float frames);
   void sample_picked();
   void time_passes();
   void reset_picked_facts();  // ratios from the current renderer, statistics from zero
   bool over_hud(glm::vec2 position) const;
-  void draw_hud(const FrameResult& last);
+  void draw_hud();
   void draw_model_overlay();
   float clock_seconds() const;
   // The window's size in window coordinates, the units of every pointer position (GLFW's and
@@ -129,8 +129,13 @@ class ViewerApp {
   OrbitCamera camera_;
   Mouse mouse_;
   std::string status_;  // last message shown in the HUD (errors of edits, saved files)
-  std::optional<retarget::Scene> scene_backup_;
-  std::optional<retarget::CharactersSpec> hud_characters_;  // the distributions being edited  // before an edit, to undo one the crowd refuses
+  std::optional<retarget::Scene> scene_backup_;  // before an edit, to undo one the crowd refuses
+  // The distributions while a HUD slider edits them (the scene changes on release).
+  struct DistributionEdit {
+    retarget::Distribution scale;
+    std::vector<retarget::LimbGroup> limbs;
+  };
+  std::optional<DistributionEdit> hud_distributions_;
   std::vector<int> scene_overlay_characters_;    // the scene's own overlay selection
   bool press_on_hud_ = false;
   glm::vec4 hud_rect_{0.0f};  // x, y, width, height of the HUD panel as last drawn (window pixels)

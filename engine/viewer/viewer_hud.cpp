@@ -99,7 +99,8 @@ void ViewerApp::draw_model_overlay() {
     draw->AddText(s, IM_COL32(255, 255, 255, 255), "Model-1");
 }
 
-void ViewerApp::draw_hud(const FrameResult& last) {
+void ViewerApp::draw_hud() {
+  const FrameResult& last = last_result_;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Once);
   ImGui::SetNextWindowSizeConstraints(ImVec2(330, 0), ImVec2(330, 100000));
   ImGui::SetNextWindowBgAlpha(0.82f);
@@ -151,20 +152,20 @@ void ViewerApp::draw_hud(const FrameResult& last) {
       ImGui::Text("%zu characters (placed by the scene's list)", characters_.size());
     }
     // Edited on a copy: the scene (and the undo backup) change only when a slider is released.
-    if (!hud_characters_) hud_characters_ = scene_.characters;
-    bool done = edit_distribution("scale", hud_characters_->scale, 0.1f, 3.0f);
-    for (std::size_t g = 0; g < hud_characters_->limbs.size(); ++g) {
+    if (!hud_distributions_) hud_distributions_ = DistributionEdit{scene_.characters.scale, scene_.characters.limbs};
+    bool done = edit_distribution("scale", hud_distributions_->scale, 0.1f, 3.0f);
+    for (std::size_t g = 0; g < hud_distributions_->limbs.size(); ++g) {
       std::string label = "limb group " + std::to_string(g + 1) + ":";
-      for (const auto& chain : hud_characters_->limbs[g].chains) label += " " + chain;
-      done |= edit_distribution(label.c_str(), hud_characters_->limbs[g].scale, 0.1f, 3.0f);
+      for (const auto& chain : hud_distributions_->limbs[g].chains) label += " " + chain;
+      done |= edit_distribution(label.c_str(), hud_distributions_->limbs[g].scale, 0.1f, 3.0f);
     }
     if (done) {
       scene_backup_ = scene_;
-      scene_.characters.scale = hud_characters_->scale;
-      scene_.characters.limbs = hud_characters_->limbs;
+      scene_.characters.scale = hud_distributions_->scale;
+      scene_.characters.limbs = hud_distributions_->limbs;
       pending_rebuild_ = true;
     }
-    if (done || !ImGui::IsAnyItemActive()) hud_characters_.reset();
+    if (done || !ImGui::IsAnyItemActive()) hud_distributions_.reset();
   }
 
   if (scene_.motion.enabled && ImGui::CollapsingHeader("Curve and vectorization")) {

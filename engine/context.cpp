@@ -25,13 +25,17 @@ bool has_layer(const char* name) {
   return std::any_of(layers.begin(), layers.end(), [&](const auto& l) { return std::strcmp(l.layerName, name) == 0; });
 }
 
+bool lists_extension(const std::vector<VkExtensionProperties>& extensions, const char* name) {
+  return std::any_of(extensions.begin(), extensions.end(),
+                     [&](const auto& e) { return std::strcmp(e.extensionName, name) == 0; });
+}
+
 bool has_instance_extension(const char* name) {
   std::uint32_t count = 0;
   vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr);
   std::vector<VkExtensionProperties> extensions(count);
   vkEnumerateInstanceExtensionProperties(nullptr, &count, extensions.data());
-  return std::any_of(extensions.begin(), extensions.end(),
-                     [&](const auto& e) { return std::strcmp(e.extensionName, name) == 0; });
+  return lists_extension(extensions, name);
 }
 
 int type_rank(VkPhysicalDeviceType type) {
@@ -44,16 +48,15 @@ int type_rank(VkPhysicalDeviceType type) {
   }
 }
 
-// Why a device is unusable, or nullopt when it has everything we need.
 bool has_device_extension(VkPhysicalDevice device, const char* name) {
   std::uint32_t count = 0;
   vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
   std::vector<VkExtensionProperties> extensions(count);
   vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data());
-  return std::any_of(extensions.begin(), extensions.end(),
-                     [&](const auto& e) { return std::strcmp(e.extensionName, name) == 0; });
+  return lists_extension(extensions, name);
 }
 
+// Why a device is unusable, or nullopt when it has everything we need.
 std::optional<std::string> unsuitable(VkPhysicalDevice device, std::uint32_t* queue_family, bool swapchain) {
   if (swapchain && !has_device_extension(device, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
     return std::string("cannot present to a window (no VK_KHR_swapchain)");

@@ -8,8 +8,6 @@
 #include <stdexcept>
 #include <string>
 
-#include <glm/gtc/packing.hpp>
-
 #include "engine/barriers.h"
 #include "engine/camera.h"
 #include "engine/commands.h"

@@ -209,7 +209,7 @@ IkResultGpu solve_fabrik(vec3 target, float tolerance, uint max_iterations) {
   bool limited = place_outward(0u, kQuatIdentity);
   result.error = length(chain_p[n] - target);
   uint stuck = 0u;
-#define CROWD_STUCK_PASSES 4
+#define CROWD_STUCK_PASSES 1u  // retarget/ik_chain.h kStuckPasses
   while (result.error > tolerance && result.iterations < max_iterations) {
     ++result.iterations;
     vec3 previous = chain_p[n];
@@ -220,7 +220,7 @@ IkResultGpu solve_fabrik(vec3 target, float tolerance, uint max_iterations) {
     result.error = length(chain_p[n] - target);
     if (length(chain_p[n] - previous) < 1e-3 * tolerance) break;
     stuck = limited && result.error >= previous_error ? stuck + 1u : 0u;  // retarget/ik_chain.h
-    if (stuck >= 1u) break;  // kStuckPasses
+    if (stuck >= CROWD_STUCK_PASSES) break;
   }
   result.status = ik_classify(result.error, tolerance, distance, limited);
   return result;

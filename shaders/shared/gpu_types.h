@@ -28,7 +28,7 @@ using uint = std::uint32_t;
 // Per-skeleton limits of the GPU crowd (private arrays of crowd_pose.comp).
 #define CROWD_MAX_JOINTS 64
 #define CROWD_MAX_CHAIN_BONES 16
-#define CROWD_MAX_DRIVES 2
+#define CROWD_MAX_DRIVES 2  // a driven chain and its mirror
 
 // Descriptor bindings of the crowd frame (set 0); shared by compute and graphics pipelines. The
 // per-character arrays, which grow with the crowd, are reached through buffer device addresses
@@ -110,7 +110,7 @@ struct KindGpu {
   CROWD_ALIGN16 uvec4 drive_info; // x, y solver per drive (0 two-bone, 1 FABRIK); z, w bit 0 the
                                   // drive is mirrored; z bit 1: a joint hangs off a chain joint
                                   // without being in the chain, so the pass must track rotations
-  CROWD_ALIGN16 vec4 pole[2];     // per drive: the chain's pole (character frame), w unused
+  CROWD_ALIGN16 vec4 pole[CROWD_MAX_DRIVES];  // per drive: the chain's pole (character frame), w unused
   CROWD_ALIGN16 vec4 silhouette;  // the distant level of detail, one capsule at scale 1: x bottom
                                   // and y top of its axis above the root (m), z radius, w unused
 };

@@ -117,8 +117,8 @@ CrowdRenderer::CrowdRenderer(Context& context, const retarget::Scene& scene,
   create_buffers();
   create_pipelines();
   create_descriptors();
-  if (!scene.overlays.characters.empty() && scene.motion.enabled)
-    overlays_ = std::make_unique<OverlayLines>(context, scene, motion_, characters, set_layout_.get());
+  overlays_ = std::make_unique<OverlayLines>(context, set_layout_.get());
+  overlays_->set_lines(scene, motion_, characters);
   recorder_ = std::make_unique<CommandRecorder>(context, "crowd.frame");
   fence_ = std::make_unique<Fence>(context, false, "crowd.frame.fence");
   for (std::uint32_t s = 0; s < kFrameSlots; ++s)
@@ -351,7 +351,7 @@ void CrowdRenderer::record(VkCommandBuffer cmd, std::uint32_t slot, bool copy_to
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, capsule_pipeline_.get());
   vkCmdBindIndexBuffer(cmd, index_buffer_.get(), 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexedIndirect(cmd, draw_args_buffer_.get(), 0, 1, sizeof(gpu::DrawArgs));
-  if (overlays_) overlays_->draw(cmd, descriptor_set_);
+  overlays_->draw(cmd, descriptor_set_);
   if (copy_to_host)
     target_->end_and_copy(cmd);
   else
@@ -456,9 +456,7 @@ void CrowdRenderer::resize(VkExtent2D extent) {
 
 void CrowdRenderer::rebuild_overlays() {
   context_.wait_idle();
-  overlays_.reset();
-  if (!scene_.overlays.characters.empty() && scene_.motion.enabled)
-    overlays_ = std::make_unique<OverlayLines>(context_, scene_, motion_, characters_, set_layout_.get());
+  overlays_->set_lines(scene_, motion_, characters_);
 }
 
 FrameResult CrowdRenderer::slot_result(std::uint32_t slot) {

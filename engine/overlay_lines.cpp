@@ -127,19 +127,24 @@ std::vector<LineVertex> overlay_line_vertices(const retarget::Scene& scene, cons
   return lines;
 }
 
-OverlayLines::OverlayLines(const Context& context, const retarget::Scene& scene, const retarget::CrowdMotion& motion,
-                           std::span<const retarget::Character> characters, VkDescriptorSetLayout set_layout) {
-  const std::vector<LineVertex> lines = overlay_line_vertices(scene, motion, characters);
-  vertex_count_ = static_cast<std::uint32_t>(lines.size());
-  vertices_ = Buffer(context, std::max<VkDeviceSize>(sizeof(LineVertex), lines.size() * sizeof(LineVertex)),
-                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT,
-                     MemoryUse::DeviceLocal, "crowd.overlay_lines");
-  if (!lines.empty()) upload(context, vertices_, std::as_bytes(std::span(lines)));
+OverlayLines::OverlayLines(const Context& context, VkDescriptorSetLayout set_layout) : context_(context) {
   layout_ = create_pipeline_layout(context, std::span(&set_layout, 1), sizeof(VkDeviceAddress), "crowd.overlay_layout");
   GraphicsPipelineDesc desc = RenderTarget::pipeline_desc("overlay_line.vert", "overlay_line.frag", layout_.get());
   desc.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
   desc.depth_write = false;
   pipeline_ = create_graphics_pipeline(context, desc, "crowd.overlay_lines");
+}
+
+void OverlayLines::set_lines(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
+                             std::span<const retarget::Character> characters) {
+  const std::vector<LineVertex> lines = overlay_line_vertices(scene, motion, characters);
+  vertex_count_ = static_cast<std::uint32_t>(lines.size());
+  vertices_ = Buffer();
+  if (lines.empty()) return;
+  vertices_ = Buffer(context_, lines.size() * sizeof(LineVertex),
+                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT,
+                     MemoryUse::DeviceLocal, "crowd.overlay_lines");
+  upload(context_, vertices_, std::as_bytes(std::span(lines)));
 }
 
 void OverlayLines::draw(VkCommandBuffer cmd, VkDescriptorSet set) const {

@@ -48,40 +48,53 @@ glm::vec3 character_to_world(const Character& character, glm::vec3 p) {
 
 void pose_character(const CrowdMotion& motion, const Character& character, std::span<const CharacterRetarget> retargets,
                     float seconds, std::span<glm::vec3> joints_world, std::span<DrivePose> drives) {
+  const Skeleton& skeleton = motion.scene().characters.kinds.at(static_cast<std::size_t>(character.kind)).skeleton;
+  const std::vector<glm::vec3> offsets =
+      skeleton.rest_offsets(character_proportions(motion.scene().characters, character));
+  PoseScratch scratch;
+  pose_character(motion, character, retargets, offsets, seconds, joints_world, drives, scratch);
+}
+
+void pose_character(const CrowdMotion& motion, const Character& character, std::span<const CharacterRetarget> retargets,
+                    std::span<const glm::vec3> offsets, float seconds, std::span<glm::vec3> joints_world,
+                    std::span<DrivePose> drives, PoseScratch& scratch) {
   const Scene& scene = motion.scene();
   const Skeleton& skeleton = scene.characters.kinds.at(static_cast<std::size_t>(character.kind)).skeleton;
   const auto specs = motion.drives(character.kind);
-  if (joints_world.size() != skeleton.joints.size() || drives.size() != specs.size() || retargets.size() != specs.size())
+  if (joints_world.size() != skeleton.joints.size() || drives.size() != specs.size() ||
+      retargets.size() != specs.size() || offsets.size() != skeleton.joints.size())
     throw std::invalid_argument("pose_character: spans do not fit the character's kind");
   const std::size_t n = skeleton.joints.size();
-  const Proportions proportions = character_proportions(scene.characters, character);
-  const std::vector<glm::vec3> offsets = skeleton.rest_offsets(proportions);
+  // character_to_world with the heading's cosine and sine taken once (the same operations).
+  const float c = std::cos(character.yaw), s = std::sin(character.yaw);
+  const auto to_world = [&](glm::vec3 p) { return character.position + glm::vec3(c * p.x + s * p.z, p.y, -s * p.x + c * p.z); };
 
   // Character frame: the solved chains first, then forward kinematics around them. A chain's
   // joints take their solved positions and every chain joint (root to effector) its solved
   // global rotation G_i, the frame its children hang in.
-  std::vector<glm::vec3> local(n);
-  std::vector<glm::quat> global(n, glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
-  std::vector<char> placed(n, 0), turned(n, 0);
-  std::vector<glm::vec3> positions;
-  std::vector<glm::quat> local_rotations, global_rotations;
+  auto& local = scratch.local;
+  auto& global = scratch.global;
+  local.assign(n, glm::vec3(0.0f));
+  global.assign(n, glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
+  scratch.placed.assign(n, 0);
+  scratch.turned.assign(n, 0);
   for (std::size_t d = 0; d < specs.size(); ++d) {
     const Chain& chain = skeleton.chains[static_cast<std::size_t>(specs[d].chain)];
     const std::size_t m = chain.joints.size();
-    positions.resize(m);
-    local_rotations.resize(m);
-    global_rotations.resize(m);
-    const RetargetStep step = retarget_step(motion.curve(specs[d].mirrored), retargets[d], seconds, positions,
-                                            local_rotations, global_rotations);
+    scratch.positions.resize(m);
+    scratch.local_rotations.resize(m);
+    scratch.global_rotations.resize(m);
+    const RetargetStep step = retarget_step(motion.curve(specs[d].mirrored), retargets[d], seconds, scratch.positions,
+                                            scratch.local_rotations, scratch.global_rotations);
     for (std::size_t i = 0; i < m; ++i) {
       const auto j = static_cast<std::size_t>(chain.joints[i]);
-      global[j] = global_rotations[i];
-      turned[j] = 1;
+      global[j] = scratch.global_rotations[i];
+      scratch.turned[j] = 1;
       if (i == 0) continue;  // the chain root stays where its parent puts it
-      local[j] = positions[i];
-      placed[j] = 1;
+      local[j] = scratch.positions[i];
+      scratch.placed[j] = 1;
     }
-    drives[d].target_world = character_to_world(character, step.target);
+    drives[d].target_world = to_world(step.target);
     drives[d].clamped = step.clamped;
     drives[d].ik = step.ik;
   }
@@ -89,10 +102,10 @@ void pose_character(const CrowdMotion& motion, const Character& character, std::
   for (std::size_t j = 0; j < n; ++j) {
     const int parent = skeleton.joints[j].parent;
     const auto p = static_cast<std::size_t>(parent < 0 ? 0 : parent);
-    if (!placed[j]) local[j] = parent < 0 ? offsets[j] : local[p] + global[p] * offsets[j];
-    if (!turned[j] && parent >= 0) global[j] = global[p];
+    if (!scratch.placed[j]) local[j] = parent < 0 ? offsets[j] : local[p] + global[p] * offsets[j];
+    if (!scratch.turned[j] && parent >= 0) global[j] = global[p];
   }
-  for (std::size_t j = 0; j < n; ++j) joints_world[j] = character_to_world(character, local[j]);
+  for (std::size_t j = 0; j < n; ++j) joints_world[j] = to_world(local[j]);
 }
 
 }  // namespace crowd::retarget

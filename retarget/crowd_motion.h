@@ -58,9 +58,24 @@ struct DrivePose {
 
 // The character's pose at `seconds` of scene time: world positions of its kind's joints (size
 // = joint count) and one DrivePose per drive (size = drives(kind).size()). `retargets` holds the
-// character's make_drive results in drive order. Allocates only small scratch vectors.
+// character's make_drive results in drive order. Works out the character's rest offsets and
+// allocates scratch on every call; the overload below takes both from the caller.
 void pose_character(const CrowdMotion& motion, const Character& character, std::span<const CharacterRetarget> retargets,
                     float seconds, std::span<glm::vec3> joints_world, std::span<DrivePose> drives);
+
+// Space pose_character works in, kept by a caller that poses many characters (one per thread):
+// once it has grown, posing allocates nothing.
+struct PoseScratch {
+  std::vector<glm::vec3> local, positions;
+  std::vector<glm::quat> global, local_rotations, global_rotations;
+  std::vector<char> placed, turned;
+};
+
+// The same, for a caller that keeps what does not change between frames: the character's rest
+// offsets (`Skeleton::rest_offsets(character_proportions(...))`, one per joint) and the scratch.
+void pose_character(const CrowdMotion& motion, const Character& character, std::span<const CharacterRetarget> retargets,
+                    std::span<const glm::vec3> rest_offsets, float seconds, std::span<glm::vec3> joints_world,
+                    std::span<DrivePose> drives, PoseScratch& scratch);
 
 // Scene time of a frame (s): frame / fps, in float, as the GPU gets it.
 inline float frame_seconds(const RenderSpec& render, int frame) { return static_cast<float>(frame) / render.fps; }

@@ -8,10 +8,14 @@
 namespace crowd::tools {
 
 CpuCrowdTimer::CpuCrowdTimer(const retarget::CrowdMotion& motion, std::span<const retarget::Character> characters)
-    : motion_(motion), characters_(characters), retargets_(characters.size()) {
-  for (std::size_t c = 0; c < characters.size(); ++c)
+    : motion_(motion), characters_(characters), retargets_(characters.size()), rest_offsets_(characters.size()) {
+  // What does not change between frames is set up here, outside the timed step.
+  for (std::size_t c = 0; c < characters.size(); ++c) {
     for (std::size_t d = 0; d < motion.drives(characters[c].kind).size(); ++d)
       retargets_[c].push_back(motion.make_drive(characters[c], d));
+    const auto& skeleton = motion.scene().characters.kinds[static_cast<std::size_t>(characters[c].kind)].skeleton;
+    rest_offsets_[c] = skeleton.rest_offsets(retarget::character_proportions(motion.scene().characters, characters[c]));
+  }
 }
 
 double CpuCrowdTimer::time_frame(float seconds, unsigned threads) const {
@@ -20,6 +24,7 @@ double CpuCrowdTimer::time_frame(float seconds, unsigned threads) const {
   const auto work = [&] {
     std::vector<glm::vec3> joints;
     std::vector<retarget::DrivePose> drives;
+    retarget::PoseScratch scratch;
     for (;;) {
       const std::size_t begin = next.fetch_add(kChunk);
       if (begin >= characters_.size()) return;
@@ -28,7 +33,7 @@ double CpuCrowdTimer::time_frame(float seconds, unsigned threads) const {
         const auto& character = characters_[c];
         joints.resize(motion_.scene().characters.kinds[static_cast<std::size_t>(character.kind)].skeleton.joints.size());
         drives.resize(retargets_[c].size());
-        retarget::pose_character(motion_, character, retargets_[c], seconds, joints, drives);
+        retarget::pose_character(motion_, character, retargets_[c], rest_offsets_[c], seconds, joints, drives, scratch);
       }
     }
   };

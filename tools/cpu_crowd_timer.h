@@ -22,6 +22,7 @@ class CpuCrowdTimer {
   const retarget::CrowdMotion& motion_;
   std::span<const retarget::Character> characters_;
   std::vector<std::vector<retarget::CharacterRetarget>> retargets_;
+  std::vector<std::vector<glm::vec3>> rest_offsets_;  // per character, Skeleton::rest_offsets
 };
 
 }  // namespace crowd::tools

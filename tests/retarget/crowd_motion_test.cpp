@@ -251,3 +251,34 @@ TEST_F(DefaultSceneMotion, BonesKeepTheirLengths) {
 
 }  // namespace
 }  // namespace crowd::retarget
+
+namespace {
+
+using namespace crowd::retarget;
+
+// The overload for callers that keep rest offsets and scratch (crowd bench's CPU reference)
+// poses exactly as the one that works them out, with one scratch reused across kinds of
+// different sizes.
+TEST(PoseCharacter, KeptOffsetsAndReusedScratchPoseBitForBit) {
+  const Scene scene = parse_scene(R"({"seed": 5, "characters": {"count": 40, "kinds": [
+      {"skeleton": "humanoid", "chain": "left_arm", "mirror_chain": "right_arm"},
+      {"skeleton": "tentacle", "links": {"min": 2, "max": 9}}]},
+      "motion": {"curve": ")" CROWD_SOURCE_DIR R"(/scenes/curves/hand_wave.json"}})",
+                                  "s.json");
+  const auto crowd = generate_crowd(scene.characters, scene.seed, scene.motion);
+  const CrowdMotion motion(scene);
+  PoseScratch scratch;
+  for (const Character& c : crowd) {
+    const auto& skeleton = scene.characters.kinds[static_cast<std::size_t>(c.kind)].skeleton;
+    const auto retargets = retargets_of(motion, c);
+    const auto offsets = skeleton.rest_offsets(character_proportions(scene.characters, c));
+    std::vector<glm::vec3> expected(skeleton.joints.size()), actual(skeleton.joints.size());
+    std::vector<DrivePose> expected_drives(retargets.size()), actual_drives(retargets.size());
+    pose_character(motion, c, retargets, 0.8f, expected, expected_drives);
+    pose_character(motion, c, retargets, offsets, 0.8f, actual, actual_drives, scratch);
+    EXPECT_EQ(actual, expected);
+    for (std::size_t d = 0; d < retargets.size(); ++d) EXPECT_EQ(actual_drives[d].target_world, expected_drives[d].target_world);
+  }
+}
+
+}  // namespace

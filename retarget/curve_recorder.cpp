@@ -1,6 +1,5 @@
 #include "retarget/curve_recorder.h"
 
-#include <cmath>
 
 #include "retarget/ik_fabrik.h"
 #include "retarget/ik_two_bone.h"

@@ -416,6 +416,11 @@ std::string JsonField::as_string() const {
   return value_->get<std::string>();
 }
 
+bool JsonField::as_bool() const {
+  if (!value_->is_boolean()) fail("expected true or false, got " + shown());
+  return value_->get<bool>();
+}
+
 float JsonField::as_float() const {
   if (!value_->is_number()) fail("expected a number, got " + shown());
   const double value = value_->get<double>();

@@ -93,6 +93,7 @@ class JsonField {
   std::vector<JsonField> elements() const;
 
   std::string as_string() const;
+  bool as_bool() const;  // true or false, nothing else
   // A finite number that is still finite as a float.
   float as_float() const;
   // as_float(), required to lie in [min, max].

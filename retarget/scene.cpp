@@ -6,7 +6,6 @@
 #include <limits>
 #include <memory>
 #include <numbers>
-#include <sstream>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -21,12 +20,12 @@ namespace crowd::retarget {
 namespace {
 
 namespace fs = std::filesystem;
+using scene_detail::kBuiltinPrefix;
+using scene_detail::kRadiansPerDegree;
 using scene_detail::number_text;
 
-constexpr float kRadiansPerDegree = std::numbers::pi_v<float> / 180.0f;
 constexpr std::int64_t kMinImageSide = 16;
 constexpr std::int64_t kMaxImageSide = 16384;  // maxImageDimension2D of lavapipe and most desktop GPUs
-constexpr std::string_view kBuiltinSource = "builtin:";
 
 // Builtin scenes are the embedded .json files at the top of scenes/, named without ".json".
 std::vector<std::string> builtin_scene_names() {
@@ -161,7 +160,7 @@ Scene builtin_scene(std::string_view name) {
   const std::string key = std::string(name) + ".json";
   if (name.find('/') == std::string_view::npos)  // "skeletons/humanoid" is no scene
     if (const auto text = crowd::scenes::embedded::find_text(key))
-      return parse_scene(*text, std::string(kBuiltinSource) + key);
+      return parse_scene(*text, std::string(kBuiltinPrefix) + key);
   throw InputError("unknown builtin scene \"" + std::string(name) +
                    "\"; builtin scenes: " + scene_detail::joined(builtin_scene_names()));
 }

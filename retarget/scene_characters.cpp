@@ -1,8 +1,6 @@
 // The "characters" section of a scene: the mix of kinds, proportions, layout or explicit list,
 // headings and tints (format: scenes/README.md), plus the helpers every section shares.
 #include <algorithm>
-#include <cmath>
-#include <map>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -18,9 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr float kRadiansPerDegree = std::numbers::pi_v<float> / 180.0f;
 constexpr std::string_view kDefaultSkeleton = "humanoid";
-constexpr std::string_view kBuiltinPrefix = "builtin:";
 constexpr float kMaxScale = 100.0f;  // overall and limb factors: beyond this a typo, not a giant
 
 // "skeleton": a path ending in .json, relative to the scene's folder, or a builtin name.
@@ -119,7 +115,7 @@ LayoutSpec read_layout(const JsonField& field) {
   if (const auto center = field.member("center")) layout.center = center->as_vec3();
   if (const auto jitter = only_for("jitter", {LayoutKind::Grid, LayoutKind::Ring})) layout.position_jitter = jitter->as_float_in(0.0f, 1.0f);
   if (const auto radius = only_for("radius", {LayoutKind::Ring})) layout.radius = radius->as_non_negative_float();
-  if (const auto face = only_for("face_center", {LayoutKind::Ring})) layout.face_center = read_bool(*face);
+  if (const auto face = only_for("face_center", {LayoutKind::Ring})) layout.face_center = face->as_bool();
   if (const auto size = only_for("size", {LayoutKind::Random})) {
     if (!size->value().is_array() || size->value().size() != 2)
       size->fail("expected [width, depth] in metres, got " + size->shown());
@@ -281,11 +277,6 @@ Distribution read_distribution(const JsonField& field, float lowest, float highe
   }
   if (d.min > d.max) field.fail("expected min <= max, got min " + number_text(d.min) + " and max " + number_text(d.max));
   return d;
-}
-
-bool read_bool(const JsonField& field) {
-  if (!field.value().is_boolean()) field.fail("expected true or false, got " + field.shown());
-  return field.value().get<bool>();
 }
 
 CharactersSpec read_characters(const JsonField& field, const fs::path& scene_path) {

@@ -1,6 +1,5 @@
 // The "motion" and "overlays" sections of a scene (format: scenes/README.md): the ONE stored
 // curve, how it is played and mapped, and what is drawn over the crowd.
-#include <cmath>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -120,11 +119,11 @@ OverlaySpec read_overlays(const JsonField& field, int character_count) {
     for (const JsonField& index : characters->elements())
       overlays.characters.push_back(static_cast<int>(index.as_integer(
           0, character_count - 1, "a character index in [0, " + std::to_string(character_count - 1) + "]")));
-  if (const auto stored = field.member("stored_curve")) overlays.stored_curve = read_bool(*stored);
-  if (const auto mapped = field.member("mapped_curve")) overlays.mapped_curve = read_bool(*mapped);
-  if (const auto grid = field.member("surface_grid")) overlays.surface_grid = read_bool(*grid);
-  if (const auto cusps = field.member("cusps")) overlays.cusps = read_bool(*cusps);
-  if (const auto reach = field.member("reach_spheres")) overlays.reach_spheres = read_bool(*reach);
+  if (const auto stored = field.member("stored_curve")) overlays.stored_curve = stored->as_bool();
+  if (const auto mapped = field.member("mapped_curve")) overlays.mapped_curve = mapped->as_bool();
+  if (const auto grid = field.member("surface_grid")) overlays.surface_grid = grid->as_bool();
+  if (const auto cusps = field.member("cusps")) overlays.cusps = cusps->as_bool();
+  if (const auto reach = field.member("reach_spheres")) overlays.reach_spheres = reach->as_bool();
   if (overlays.stored_curve && overlays.characters.empty())
     field.fail("stored_curve is drawn at the first selected character: list one in \"characters\"");
   return overlays;

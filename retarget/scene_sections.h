@@ -2,13 +2,19 @@
 // section, plus the helpers they share. Internal to retarget/.
 #pragma once
 #include <filesystem>
+#include <numbers>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "retarget/json_source.h"
 #include "retarget/scene.h"
 
 namespace crowd::retarget::scene_detail {
+
+inline constexpr float kRadiansPerDegree = std::numbers::pi_v<float> / 180.0f;
+// The source name of a shipped scene or file starts with this ("builtin:default.json").
+inline constexpr std::string_view kBuiltinPrefix = "builtin:";
 
 // A float as people write it: "0.5", "500", not std::to_string's "500.000000".
 std::string number_text(float value);
@@ -24,8 +30,6 @@ std::string read_scene_file(const JsonField& field, const std::filesystem::path&
 // "stddev", "min", "max"}. Every value it can give lies in [lowest, highest]; `positive` also
 // requires > 0.
 Distribution read_distribution(const JsonField& field, float lowest, float highest, bool positive);
-
-bool read_bool(const JsonField& field);
 
 CharactersSpec read_characters(const JsonField& field, const std::filesystem::path& scene_path);
 MotionSpec read_motion(const JsonField& field, const std::filesystem::path& scene_path);

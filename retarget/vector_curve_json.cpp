@@ -62,11 +62,6 @@ std::string object(std::initializer_list<std::pair<const char*, std::string>> me
 
 // --- reading ------------------------------------------------------------------------------------
 
-bool read_bool(const JsonField& field) {
-  if (!field.value().is_boolean()) field.fail("expected true or false, got " + field.shown());
-  return field.value().get<bool>();
-}
-
 std::string read_name(const JsonField& field, std::initializer_list<std::string_view> allowed) {
   const std::string name = field.as_string();
   std::string listed;
@@ -169,7 +164,7 @@ std::vector<CurveVertex> read_vertices(const JsonField& field, int dimension) {
     if (!vertices.empty() && !(vertex.time > vertices.back().time))
       time.fail("expected a time later than the previous vertex's " + text(vertices.back().time) +
                 " s (times strictly increase), got " + time.shown());
-    if (const auto cusp = element.member("cusp")) vertex.cusp = read_bool(*cusp);
+    if (const auto cusp = element.member("cusp")) vertex.cusp = cusp->as_bool();
     if (const auto source = element.member("source_index"))
       vertex.source_index =
           static_cast<int>(source->as_integer(-1, std::numeric_limits<int>::max(), "a sample index >= 0, or -1"));
@@ -257,7 +252,7 @@ VectorCurve parse_vector_curve_json(std::string_view json_text, const std::strin
 
   VectorCurve curve;
   curve.dimension = static_cast<int>(root.required("dimension").as_integer(2, 3, "2 or 3"));
-  curve.closed = read_bool(root.required("closed"));
+  curve.closed = root.required("closed").as_bool();
   if (const auto model = root.member("model")) curve.model = read_model(*model);
   if (const auto parameters = root.member("parameters")) curve.parameters = read_parameters(*parameters);
   if (const auto surface = root.member("surface")) curve.surface = read_surface(*surface);

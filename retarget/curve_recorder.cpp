@@ -29,14 +29,12 @@ ChainRig model_rig(const StandardModel& model, glm::vec3& pole) {
 }  // namespace
 
 CurveRecorder::CurveRecorder(const StandardModel& model, glm::vec3 chain_root_world)
-    : model_(model), root_(chain_root_world), rig_(model_rig(model, pole_)) {
-  const ReachLimits reach = chain_reach(rig_.lengths);
-  max_reach_ = reach.max_reach;
-  min_reach_ = reach.min_reach;
-  for (const glm::vec3& p : rig_.rest_positions) local_.push_back(p - rig_.rest_positions.front());
+    : root_(chain_root_world), rig_(model_rig(model, pole_)), reach_(chain_reach(rig_.lengths)) {
+  for (const glm::vec3& p : rig_.rest_positions) rest_local_.push_back(p - rig_.rest_positions.front());
+  local_ = rest_local_;
   for (const glm::vec3& p : local_) joints_.push_back(root_ + p);
   curve_.dimension = 3;
-  curve_.model = model_;
+  curve_.model = model;
 }
 
 bool CurveRecorder::drive(glm::vec3 world_point) {
@@ -44,7 +42,7 @@ bool CurveRecorder::drive(glm::vec3 world_point) {
   target.z = 0.0f;  // onto the motion plane
   const float distance = glm::length(target);
   // A hair inside the reach: a fully stretched target is reachable only up to rounding.
-  if (distance > max_reach_ * 0.999f || distance < min_reach_ * 1.001f) return false;
+  if (distance > reach_.max_reach * 0.999f || distance < reach_.min_reach * 1.001f) return false;
   solve(target);
   return true;
 }
@@ -53,25 +51,23 @@ void CurveRecorder::solve(glm::vec3 target) {
   // From the rest pose every time, so that a pose never depends on the mouse's history: the
   // analytic two-bone solve (bending toward the chain's pole) for two bones, else FABRIK with
   // the skeleton's limits.
-  std::vector<glm::vec3> solved;
-  for (const glm::vec3& p : rig_.rest_positions) solved.push_back(p - rig_.rest_positions.front());
+  local_ = rest_local_;
   if (rig_.lengths.size() == 2) {
     TwoBoneOptions options;
     options.pole = pole_;
-    solve_two_bone(solved, rig_.lengths, target, options);
+    solve_two_bone(local_, rig_.lengths, target, options);
   } else {
     IkOptions options;
     options.tolerance = 1e-5f;
     options.max_iterations = 64;
-    solve_fabrik(rig_.view(), target, options, solved);
+    solve_fabrik(rig_.view(), target, options, local_);
   }
-  local_ = solved;
   for (std::size_t i = 0; i < local_.size(); ++i) joints_[i] = root_ + local_[i];
 }
 
 void CurveRecorder::follow(glm::vec3 chain_local_target) {
   glm::vec3 target = chain_local_target;
-  clamp_to_reach(target, chain_reach(rig_.lengths));
+  clamp_to_reach(target, reach_);
   solve(target);
 }
 

@@ -17,6 +17,7 @@
 
 #include "retarget/curve.h"
 #include "retarget/ik_chain.h"
+#include "retarget/reach.h"
 #include "retarget/skeleton.h"
 
 namespace crowd::retarget {
@@ -27,11 +28,11 @@ class CurveRecorder {
   // bone count differs from model.bone_lengths.
   CurveRecorder(const StandardModel& model, glm::vec3 chain_root_world);
 
-  const StandardModel& model() const { return model_; }
+  const StandardModel& model() const { return curve_.model; }
   glm::vec3 chain_root() const { return root_; }  // world
   glm::vec3 plane_normal() const { return {0.0f, 0.0f, 1.0f}; }  // world (Model-1 faces +Z)
-  float max_reach() const { return max_reach_; }
-  float min_reach() const { return min_reach_; }
+  float max_reach() const { return reach_.max_reach; }
+  float min_reach() const { return reach_.min_reach; }
 
   // Whether `world_point` (projected onto the plane) is reachable; if so the effector moves there.
   bool drive(glm::vec3 world_point);
@@ -60,11 +61,11 @@ class CurveRecorder {
  private:
   void solve(glm::vec3 chain_local_target);
 
-  StandardModel model_;
   glm::vec3 root_;
   glm::vec3 pole_{0.0f, 0.0f, 1.0f};  // before rig_: its initializer sets it
   ChainRig rig_;
-  float max_reach_ = 0.0f, min_reach_ = 0.0f;
+  ReachLimits reach_;              // about the chain root (the origin of the chain-root frame)
+  std::vector<glm::vec3> rest_local_;  // chain-root frame rest pose, every solve's seed
   std::vector<glm::vec3> local_;   // chain-root frame pose
   std::vector<glm::vec3> joints_;  // world pose
   bool recording_ = false;

@@ -56,7 +56,7 @@ struct FrameRecord {
 
 std::string frame_file_name(int frame) {
   char name[32];
-  std::snprintf(name, sizeof(name), "frame_%05d.png", frame);
+  std::snprintf(name, sizeof(name), kFrameFilePattern, frame);
   return name;
 }
 

@@ -35,7 +35,7 @@ void encode_video(const std::filesystem::path& ffmpeg, const std::filesystem::pa
       output.parent_path() / (".partial-" + std::to_string(::getpid()) + "-" + output.filename().string());
   const std::vector<std::string> arguments = {
       ffmpeg.string(), "-y", "-loglevel", "error", "-framerate", std::to_string(fps), "-start_number",
-      std::to_string(first_frame), "-i", (frames_folder / "frame_%05d.png").string(), "-c:v", "libx264",
+      std::to_string(first_frame), "-i", (frames_folder / kFrameFilePattern).string(), "-c:v", "libx264",
       "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", temporary.string()};
   std::vector<char*> argv;
   for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));

@@ -7,10 +7,13 @@
 
 namespace crowd::tools {
 
+// How `crowd render` names its frames (printf style), which ffmpeg reads back as a sequence.
+inline constexpr const char* kFrameFilePattern = "frame_%05d.png";
+
 // The ffmpeg on PATH, or nothing.
 std::optional<std::filesystem::path> find_ffmpeg();
 
-// Encodes `frames_folder/frame_%05d.png` from `first_frame` at `fps` into `output` (through a
+// Encodes `frames_folder/` kFrameFilePattern from `first_frame` at `fps` into `output` (through a
 // temporary name, renamed when ffmpeg succeeds). Throws engine::OutputError with ffmpeg's
 // exit status otherwise.
 void encode_video(const std::filesystem::path& ffmpeg, const std::filesystem::path& frames_folder, int first_frame,

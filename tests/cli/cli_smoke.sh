@@ -8,6 +8,10 @@ rm -rf "$scratch"; mkdir -p "$scratch"; cd "$scratch" || exit 1
 
 fail() { echo "FAIL ($case_name): $*"; echo "--- stdout"; cat stdout 2>/dev/null; echo "--- stderr"; cat stderr 2>/dev/null; exit 1; }
 run() { "$crowd" "$@" >stdout 2>stderr; echo $?; }
+# `run` on a virtual X display, for the viewer. need_xvfb skips the case (exit 0) without xvfb-run;
+# call it outside $(...), where its exit ends the script.
+need_xvfb() { command -v xvfb-run >/dev/null || { echo "SKIP ($case_name): xvfb-run is not installed (Debian: xvfb)"; exit 0; }; }
+run_x() { xvfb-run -a -s "-screen 0 1280x720x24" "$crowd" "$@" >stdout 2>stderr; echo $?; }
 expect_status() { [[ "$1" == "$2" ]] || fail "exit status $1, expected $2"; }
 expect_in() { grep -qF -- "$2" "$1" || fail "$1 does not contain: $2"; }
 expect_nothing_written() { [[ ! -e "$1" ]] || fail "$1 was created although the command failed"; }
@@ -349,10 +353,9 @@ PY
     status="$(env -u DISPLAY -u WAYLAND_DISPLAY "$crowd" view --frames 1 >stdout 2>stderr; echo $?)"
     expect_status "$status" 2; expect_in stderr "no display" ;;
   view_screenshot)
-    command -v xvfb-run >/dev/null || { echo "SKIP ($case_name): xvfb-run is not installed (Debian: xvfb)"; exit 0; }
-    status="$(xvfb-run -a -s "-screen 0 1280x720x24" "$crowd" view --validate --frames 5 --size 320x180 \
-              --screenshot shot.png >stdout 2>stderr; echo $?)"
-    expect_status "$status" 0; expect_in stdout "viewer: 5 frames, 300 characters"
+    need_xvfb
+    expect_status "$(run_x view --validate --frames 5 --size 320x180 --screenshot shot.png)" 0
+    expect_in stdout "viewer: 5 frames, 300 characters"
     python3 - shot.png <<'PY' || fail "screenshot is not a 320x180 PNG"
 import struct, sys
 data = open(sys.argv[1], "rb").read(24)
@@ -362,11 +365,10 @@ PY
     ;;
   view_record_script)
     # The shipped demo script records a figure eight through the viewer's UI and saves it.
-    command -v xvfb-run >/dev/null || { echo "SKIP ($case_name): xvfb-run is not installed (Debian: xvfb)"; exit 0; }
-    status="$(xvfb-run -a -s "-screen 0 1280x720x24" "$crowd" view --validate --frames 110 --size 640x360 \
-              --characters 30 --script "$source/scenes/scripts/record_figure_eight.txt" --record-to eight.json \
-              >stdout 2>stderr; echo $?)"
-    expect_status "$status" 0; expect_in stdout "1 recording(s) saved"; expect_in stderr "saved to eight.json"
+    need_xvfb
+    expect_status "$(run_x view --validate --frames 110 --size 640x360 --characters 30 \
+                     --script "$source/scenes/scripts/record_figure_eight.txt" --record-to eight.json)" 0
+    expect_in stdout "1 recording(s) saved"; expect_in stderr "saved to eight.json"
     python3 - eight.json <<'PY' || fail "eight.json is not the recorded figure eight"
 import json, math, sys
 c = json.load(open(sys.argv[1]))

@@ -16,8 +16,17 @@ Fence::Fence(const Context& context, bool signaled, const std::string& debug_nam
 }
 
 void Fence::wait_and_reset() const {
+  wait();
+  reset();
+}
+
+void Fence::wait() const {
   VkFence fence = fence_.get();
   CROWD_VK(vkWaitForFences(device_, 1, &fence, VK_TRUE, std::numeric_limits<std::uint64_t>::max()));
+}
+
+void Fence::reset() const {
+  VkFence fence = fence_.get();
   CROWD_VK(vkResetFences(device_, 1, &fence));
 }
 
@@ -46,13 +55,17 @@ VkCommandBuffer CommandRecorder::begin() {
   return buffer_;
 }
 
-void CommandRecorder::submit(VkFence fence) {
+void CommandRecorder::submit(VkFence fence, const VkSemaphoreSubmitInfo* wait, const VkSemaphoreSubmitInfo* signal) {
   CROWD_VK(vkEndCommandBuffer(buffer_));
   VkCommandBufferSubmitInfo buffer_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
   buffer_info.commandBuffer = buffer_;
   VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
   submit.commandBufferInfoCount = 1;
   submit.pCommandBufferInfos = &buffer_info;
+  submit.waitSemaphoreInfoCount = wait ? 1 : 0;
+  submit.pWaitSemaphoreInfos = wait;
+  submit.signalSemaphoreInfoCount = signal ? 1 : 0;
+  submit.pSignalSemaphoreInfos = signal;
   CROWD_VK(vkQueueSubmit2(context_.queue(), 1, &submit, fence));
 }
 

@@ -16,6 +16,9 @@ class Fence {
   VkFence get() const { return fence_.get(); }
   // Waits (without a time limit: lavapipe frames of large crowds take seconds) and resets.
   void wait_and_reset() const;
+  // The two halves, for a frame loop that must not reset before it knows it will submit.
+  void wait() const;
+  void reset() const;
 
  private:
   VkDevice device_;
@@ -29,8 +32,9 @@ class CommandRecorder {
   VkCommandBuffer get() const { return buffer_; }
   // Resets the buffer and begins recording (one-time submit).
   VkCommandBuffer begin();
-  // Ends recording and submits to the context's queue, signalling `fence`.
-  void submit(VkFence fence);
+  // Ends recording and submits to the context's queue, signalling `fence`; optionally waiting for
+  // and signalling a semaphore (a swapchain image's acquire and present).
+  void submit(VkFence fence, const VkSemaphoreSubmitInfo* wait = nullptr, const VkSemaphoreSubmitInfo* signal = nullptr);
 
  private:
   const Context& context_;

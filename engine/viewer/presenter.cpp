@@ -69,24 +69,8 @@ Presenter::Presenter(const Context& context, Window& window, VkPresentModeKHR mo
 
   for (std::uint32_t s = 0; s < kFramesInFlight; ++s) {
     Slot& slot = slots_[s];
-    VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    pool_info.queueFamilyIndex = context.queue_family();
-    VkCommandPool pool = VK_NULL_HANDLE;
-    CROWD_VK(vkCreateCommandPool(context.device(), &pool_info, nullptr, &pool));
-    slot.pool = {context.device(), pool, vkDestroyCommandPool};
-    VkCommandBufferAllocateInfo allocate{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    allocate.commandPool = pool;
-    allocate.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    allocate.commandBufferCount = 1;
-    CROWD_VK(vkAllocateCommandBuffers(context.device(), &allocate, &slot.cmd));
-    context.name(slot.cmd, numbered("viewer.frame", s));
-    VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    fence_info.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-    VkFence fence = VK_NULL_HANDLE;
-    CROWD_VK(vkCreateFence(context.device(), &fence_info, nullptr, &fence));
-    slot.fence = {context.device(), fence, vkDestroyFence};
-    context.name(fence, numbered("viewer.frame.fence", s));
+    slot.recorder = std::make_unique<CommandRecorder>(context, numbered("viewer.frame", s));
+    slot.fence = std::make_unique<Fence>(context, true, numbered("viewer.frame.fence", s));
     slot.acquired = make_semaphore(context, numbered("viewer.acquired", s));
   }
 }
@@ -142,19 +126,14 @@ std::optional<Presenter::Frame> Presenter::begin_frame() {
   Frame frame;
   frame.slot = next_slot_;
   Slot& slot = slots_[frame.slot];
-  const VkFence fence = slot.fence.get();
-  CROWD_VK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+  slot.fence->wait();
   if (!swapchain_->acquire(slot.acquired.get(), frame.image)) {
     rebuild();
-    return std::nullopt;
+    return std::nullopt;  // the fence stays signalled: nothing was submitted
   }
-  CROWD_VK(vkResetFences(context_.device(), 1, &fence));
+  slot.fence->reset();
   next_slot_ = (next_slot_ + 1) % kFramesInFlight;
-  frame.cmd = slot.cmd;
-  CROWD_VK(vkResetCommandBuffer(frame.cmd, 0));
-  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  CROWD_VK(vkBeginCommandBuffer(frame.cmd, &begin));
+  frame.cmd = slot.recorder->begin();
   return frame;
 }
 
@@ -209,32 +188,20 @@ void Presenter::end_frame(const Frame& frame, bool capture) {
     capture_slot_ = frame.slot;
     capture_extent_ = extent;
   }
-  CROWD_VK(vkEndCommandBuffer(frame.cmd));
-
   VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
   wait.semaphore = slot.acquired.get();
   wait.stageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
   VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
   signal.semaphore = rendered_[frame.image].get();
   signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-  VkCommandBufferSubmitInfo command{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-  command.commandBuffer = frame.cmd;
-  VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-  submit.waitSemaphoreInfoCount = 1;
-  submit.pWaitSemaphoreInfos = &wait;
-  submit.commandBufferInfoCount = 1;
-  submit.pCommandBufferInfos = &command;
-  submit.signalSemaphoreInfoCount = 1;
-  submit.pSignalSemaphoreInfos = &signal;
-  CROWD_VK(vkQueueSubmit2(context_.queue(), 1, &submit, slot.fence.get()));
+  slot.recorder->submit(slot.fence->get(), &wait, &signal);
   if (!swapchain_->present(rendered_[frame.image].get(), frame.image)) stale_ = true;
 }
 
 RgbaImage Presenter::captured() {
   RgbaImage image;
   if (!capture_slot_) return image;
-  const VkFence fence = slots_[*capture_slot_].fence.get();
-  CROWD_VK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+  slots_[*capture_slot_].fence->wait();
   image.width = capture_extent_.width;
   image.height = capture_extent_.height;
   const auto* bytes = reinterpret_cast<const std::uint8_t*>(capture_.mapped());

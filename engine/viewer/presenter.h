@@ -20,6 +20,7 @@
 #include <vulkan/vulkan.h>
 
 #include "engine/buffer.h"
+#include "engine/commands.h"
 #include "engine/context.h"
 #include "engine/png_file.h"
 #include "engine/unique_handle.h"
@@ -73,9 +74,8 @@ class Presenter {
   std::vector<UniqueHandle<VkFramebuffer>> framebuffers_;
   std::vector<UniqueHandle<VkSemaphore>> rendered_;  // per swapchain image
   struct Slot {
-    UniqueHandle<VkCommandPool> pool;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    UniqueHandle<VkFence> fence;
+    std::unique_ptr<CommandRecorder> recorder;
+    std::unique_ptr<Fence> fence;  // made signalled: the first wait returns at once
     UniqueHandle<VkSemaphore> acquired;
   };
   std::array<Slot, kFramesInFlight> slots_;

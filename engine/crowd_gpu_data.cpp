@@ -39,10 +39,9 @@ gpu::SurfaceGpu pack_surface(const retarget::MotionSurface& s) {
   return g;
 }
 
-// (u0, v0, Δu, Δv), the cell size computed as GridMapping computes it.
+// (u0, v0, Δu, Δv): the cell size is GridMapping's own.
 glm::vec4 pack_grid(const retarget::SourceGrid& grid) {
-  return {grid.u0, grid.v0, (grid.u1 - grid.u0) / static_cast<float>(grid.columns),
-          (grid.v1 - grid.v0) / static_cast<float>(grid.rows)};
+  return {grid.u0, grid.v0, retarget::cell_size(grid)};
 }
 
 // Which joints the coarse level of detail keeps: the root, leaves, branch points, every joint
@@ -76,9 +75,13 @@ std::vector<bool> coarse_joints(const retarget::Skeleton& skeleton, std::span<co
 
 glm::vec4 character_bounds(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
                            const retarget::Character& character) {
+  return character_bounds(scene, motion, character, retarget::character_proportions(scene.characters, character));
+}
+
+glm::vec4 character_bounds(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
+                           const retarget::Character& character, const retarget::Proportions& proportions) {
   const auto& kind = scene.characters.kinds[static_cast<std::size_t>(character.kind)];
   const auto& skeleton = kind.skeleton;
-  const retarget::Proportions proportions = retarget::character_proportions(scene.characters, character);
   const std::vector<glm::vec3> rest = skeleton.rest_positions(proportions);
   float widest = 0.0f;
   for (std::size_t j = 0; j < rest.size(); ++j)
@@ -204,9 +207,7 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
     m.source[1] = pack_surface(motion.curve(true).surface);
     m.source_grid[0] = pack_grid(curve.grid);
     m.source_grid[1] = pack_grid(motion.curve(true).grid);
-    retarget::PlaybackMode mode = scene.motion.playback;
-    if (mode == retarget::PlaybackMode::Auto)
-      mode = curve.closed ? retarget::PlaybackMode::Loop : retarget::PlaybackMode::PingPong;
+    const retarget::PlaybackMode mode = retarget::resolved_playback(curve, scene.motion.playback);
     const std::uint32_t playback = mode == retarget::PlaybackMode::Loop ? 1u : mode == retarget::PlaybackMode::PingPong ? 2u : 3u;
     m.grid_cells = glm::uvec4(curve.grid.columns, curve.grid.rows, curve.vertices.size(), playback);
     m.timing = glm::vec4(curve.vertices.front().time, retarget::playback_length(curve), curve.closed ? 1.0f : 0.0f,
@@ -225,16 +226,17 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
     g.tint = character.tint;
     g.phase = character.phase;
     g.speed = character.speed;
-    const glm::vec4 bounds = character_bounds(scene, motion, character);
+    // Worked out once: the bounds, the bone scales and every drive need them.
+    const retarget::Proportions proportions = retarget::character_proportions(spec, character);
+    const glm::vec4 bounds = character_bounds(scene, motion, character, proportions);
     g.bounds_center = glm::vec3(bounds);
     g.bounds_radius = bounds.w;
     g.kind = static_cast<std::uint32_t>(character.kind);
     g.first_joint = static_cast<std::uint32_t>(data.joint_count);
     g.first_drive = static_cast<std::uint32_t>(data.drive_count);
-    const retarget::Proportions proportions = retarget::character_proportions(spec, character);
     data.bone_scales.insert(data.bone_scales.end(), proportions.bone_scale.begin(), proportions.bone_scale.end());
     for (std::size_t d = 0; d < drives.size(); ++d) {
-      const retarget::CharacterRetarget r = motion.make_drive(character, d);
+      const retarget::CharacterRetarget r = motion.make_drive(character, d, proportions);
       gpu::DriveGpu drive{};
       drive.chain_root = r.chain_root;
       drive.height_scale = r.mapping.height_scale();

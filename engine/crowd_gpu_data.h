@@ -42,5 +42,8 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
 // by the widest bone or joint sphere.
 glm::vec4 character_bounds(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
                            const retarget::Character& character);
+// The same with the character's proportions (retarget::character_proportions) worked out.
+glm::vec4 character_bounds(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
+                           const retarget::Character& character, const retarget::Proportions& proportions);
 
 }  // namespace crowd::engine

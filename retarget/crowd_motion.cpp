@@ -25,6 +25,11 @@ CrowdMotion::CrowdMotion(const Scene& scene) : scene_(&scene) {
 }
 
 CharacterRetarget CrowdMotion::make_drive(const Character& character, std::size_t d) const {
+  return make_drive(character, d, character_proportions(scene_->characters, character));
+}
+
+CharacterRetarget CrowdMotion::make_drive(const Character& character, std::size_t d,
+                                          const Proportions& proportions) const {
   const MotionSpec& motion = scene_->motion;
   const KindSpec& kind = scene_->characters.kinds.at(static_cast<std::size_t>(character.kind));
   const DriveSpec& drive = drives(character.kind)[d];
@@ -37,7 +42,7 @@ CharacterRetarget CrowdMotion::make_drive(const Character& character, std::size_
   options.ik = {motion.tolerance, motion.iterations};
   return make_character_retarget(curve(drive.mirrored), kind.skeleton,
                                  kind.skeleton.chains[static_cast<std::size_t>(drive.chain)],
-                                 character_proportions(scene_->characters, character), options);
+                                 proportions, options);
 }
 
 glm::vec3 character_to_world(const Character& character, glm::vec3 p) {

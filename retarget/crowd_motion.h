@@ -43,6 +43,8 @@ class CrowdMotion {
   // The per-character retarget of drive `d` of `character` (built on demand: cheap, and keeps
   // memory O(curve) here). Throws InputError for bad proportions.
   CharacterRetarget make_drive(const Character& character, std::size_t d) const;
+  // The same with the character's proportions (character_proportions) already worked out.
+  CharacterRetarget make_drive(const Character& character, std::size_t d, const Proportions& proportions) const;
 
  private:
   const Scene* scene_;

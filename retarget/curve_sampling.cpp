@@ -38,11 +38,16 @@ float playback_length(const VectorCurve& curve) {
   return curve.closed ? curve.period : curve.vertices.back().time - curve.vertices.front().time;
 }
 
+PlaybackMode resolved_playback(const VectorCurve& curve, PlaybackMode mode) {
+  if (mode != PlaybackMode::Auto) return mode;
+  return curve.closed ? PlaybackMode::Loop : PlaybackMode::PingPong;
+}
+
 glm::vec3 sample_vector_curve(const VectorCurve& curve, float time, PlaybackMode mode) {
   if (curve.vertices.empty()) return glm::vec3(0.0f);
   const float length = playback_length(curve);
   if (curve.vertices.size() == 1 || !(length > 0.0f) || !std::isfinite(time)) return curve.vertices.front().position;
-  if (mode == PlaybackMode::Auto) mode = curve.closed ? PlaybackMode::Loop : PlaybackMode::PingPong;
+  mode = resolved_playback(curve, mode);
   float local = 0.0f;
   switch (mode) {
     case PlaybackMode::Auto:  // resolved above

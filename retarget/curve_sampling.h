@@ -28,6 +28,9 @@ enum class PlaybackMode {
 // times count back from the start by the same rule). A curve with one vertex returns it.
 glm::vec3 sample_vector_curve(const VectorCurve& curve, float time, PlaybackMode mode = PlaybackMode::Auto);
 
+// `mode` with Auto resolved: Loop for a closed curve, PingPong for an open one.
+PlaybackMode resolved_playback(const VectorCurve& curve, PlaybackMode mode);
+
 // Length in seconds of one pass (open: first to last vertex; closed: the period).
 float playback_length(const VectorCurve& curve);
 

@@ -40,10 +40,6 @@ void validate_surface(const MotionSurface& surface, const std::string& where) {
     throw InputError(where + ": sphere radius: expected > 0 m, got " + std::to_string(surface.radius));
 }
 
-glm::vec2 cell_size(const SourceGrid& grid) {
-  return {(grid.u1 - grid.u0) / static_cast<float>(grid.columns), (grid.v1 - grid.v0) / static_cast<float>(grid.rows)};
-}
-
 // Signed distance of `p` from the surface along its normal (the radial direction on a sphere).
 float signed_height(const MotionSurface& surface, glm::vec3 p) {
   if (surface.kind == SurfaceKind::Plane)
@@ -100,6 +96,10 @@ void validate_grid(const SourceGrid& grid, const std::string& where) {
     throw InputError(where + ": cells of " + std::to_string(cell.x) + " × " + std::to_string(cell.y) +
                      " m are too small for chart coordinates of " + std::to_string(magnitude) +
                      " m: expected at least " + std::to_string(kMinCellResolution) + " of them");
+}
+
+glm::vec2 cell_size(const SourceGrid& grid) {
+  return {(grid.u1 - grid.u0) / static_cast<float>(grid.columns), (grid.v1 - grid.v0) / static_cast<float>(grid.rows)};
 }
 
 glm::vec2 grid_node(const SourceGrid& grid, int column, int row) {

@@ -58,6 +58,9 @@ inline constexpr float kMinGridSide = 1e-3f;          // m: fit_source_grid wide
 // v0 < v1 are finite.
 void validate_grid(const SourceGrid& grid, const std::string& where);
 
+// One cell's size in chart coordinates: ((u1 − u0) / columns, (v1 − v0) / rows).
+glm::vec2 cell_size(const SourceGrid& grid);
+
 // Chart coordinates of node (column, row): u0 + column · (u1 − u0) / columns, likewise v.
 glm::vec2 grid_node(const SourceGrid& grid, int column, int row);
 

@@ -86,6 +86,7 @@ void main() {
   KindGpu kind;
   uint first = 0u, joint_count = 0u, base = 0u, bones = 0u;
   bool visible = false, coarse = false, distant = false, rotations = false;
+  float cy = 1.0, sy = 0.0;  // cos and sin of the character's heading
   Vec4Array joint_rotations = Vec4Array(frame.addresses[3].xy);
   CharacterArray character_array = CharacterArray(frame.addresses[0].xy);
   FloatArray bone_scales = FloatArray(frame.addresses[0].zw);
@@ -98,6 +99,8 @@ void main() {
 
     character = character_array.characters[c];
     kind = kinds[character.kind];
+    cy = cos(character.yaw);
+    sy = sin(character.yaw);
     first = kind.joints.x;
     joint_count = kind.joints.y;
 
@@ -112,9 +115,11 @@ void main() {
       if (rotations) joint_rotations.values[base + j] = kQuatIdentity;
     }
 
-    // 2. The driven chains.
-    float seconds = frame.time.x;
-    for (uint d = 0u; d < kind.joints.z && frame.counts.y != 0u && stage_limit != 1u; ++d) {
+    // 2. The driven chains. They share the character's point of the curve (the mirror chain
+    // takes it mirrored).
+    bool driven = kind.joints.z > 0u && frame.counts.y != 0u && stage_limit != 1u;
+    vec3 curve_point = driven ? sample_curve(frame.time.x * character.speed + character.phase) : vec3(0.0);
+    for (uint d = 0u; d < kind.joints.z && driven; ++d) {
       uint chain_first = d == 0u ? kind.chains.x : kind.chains.z;
       chain_bones = d == 0u ? kind.chains.y : kind.chains.w;
       uint solver = d == 0u ? kind.drive_info.x : kind.drive_info.y;
@@ -134,7 +139,7 @@ void main() {
         chain_has_limits = chain_has_limits || chain_limit[i].kind != CROWD_LIMIT_NONE;
       }
 
-      vec3 sample_point = sample_curve(seconds * character.speed + character.phase);
+      vec3 sample_point = curve_point;
       if (mirrored != 0u) sample_point.x = -sample_point.x;
       vec3 local_target = map_point(source_surface(mirrored), motion.source_grid[mirrored], target_surface(drive),
                                     drive.target_grid, drive.height_scale, sample_point);
@@ -156,7 +161,6 @@ void main() {
         joints_world.values[base + j] = vec4(i == 0u ? current.xyz : chain_p[i], float(uint(current.w) | flags));
       }
 
-      float cy = cos(character.yaw), sy = sin(character.yaw);
       DriveResultGpu result;
       result.target_world = character.position + rotate_y(target, cy, sy);
       result.error = ik.error;
@@ -175,8 +179,6 @@ void main() {
     // 3. Forward kinematics around the solved chains (only where a joint hangs off a chain
     // joint: elsewhere the rest pass already placed every joint the chains did not), then to
     // world space.
-    float cy = cos(character.yaw);
-    float sy = sin(character.yaw);
     for (uint j = 0u; j < joint_count && rotations; ++j) {
       SkeletonJoint joint = skeleton[first + j];
       if (joint.parent < 0) continue;
@@ -224,7 +226,6 @@ void main() {
   if (visible) {
     {
       uint first_capsule = subgroup_first + offset_in_subgroup;
-      float cy = cos(character.yaw), sy = sin(character.yaw);
       uint tint = packUnorm4x8(vec4(character.tint, 1.0));
       uint joint_tint = packUnorm4x8(vec4(joint_shade(character.tint), 1.0));
       uint written = 0u;

@@ -161,6 +161,59 @@ void thin_adjacent_runs(std::vector<char>& kept, const std::vector<double>& valu
   finish();
 }
 
+// Rule 3: the turning points at support s that no cusp within ±s already marks, merged into
+// detection.cusps. A run of consecutive equal samples (a pause) counts as one sample, its first.
+void add_turning_points(std::span<const glm::vec3> points, bool closed, int s, CuspDetection& detection) {
+  const int n = static_cast<int>(points.size());
+  std::vector<int> runs;  // the first sample of each run, in curve order
+  for (int i = 0; i < n; ++i)
+    if (i == 0 ? !(closed && points[0] == points[n - 1]) : points[i] != points[i - 1]) runs.push_back(i);
+  if (closed && !runs.empty() && runs.front() != 0) {
+    // The run that wraps over the end starts at its last part's first sample: rotate it first.
+    std::rotate(runs.begin(), runs.end() - 1, runs.end());
+  }
+  const int m = static_cast<int>(runs.size());
+  if (m < 3 || 2 * s + 1 > m) return;  // too few distinct samples for a window of ±s
+  const auto run_at = [&](int r) { return runs[static_cast<std::size_t>(at(r, 0, m, closed))]; };
+  // Per run: the turning angle (-1 where not evaluated), how much the path folds back there
+  // (1 − |a + b| / (|a| + |b|): 1 at the apex of an exact reversal, less beside it, where one arm
+  // is short), and how far float rounding of the three points can move either (the cross
+  // product's rounding error over the arms' lengths, as in chord_ratio).
+  std::vector<double> turn(m, -1.0), fold(m, 0.0), error(m, 0.0);
+  for (int r = 0; r < m; ++r) {
+    if (!closed && (r - s < 0 || r + s >= m)) continue;
+    const DVec3 a(points[run_at(r - s)]), p(points[runs[r]]), b(points[run_at(r + s)]);
+    const DVec3 in = p - a, out = b - p;
+    const double in_length = glm::length(in), out_length = glm::length(out);
+    turn[r] = angle_between(in, out);
+    fold[r] = 1.0 - glm::length(in + out) / (in_length + out_length);
+    error[r] = kRoundingFactor * magnitude(a, p, b) * (1.0 / in_length + 1.0 / out_length);
+  }
+  const auto near_cusp = [&](int i) {
+    for (const int c : detection.cusps) {
+      const int d = std::abs(c - i);
+      if ((closed ? std::min(d, n - d) : d) <= s) return true;
+    }
+    return false;
+  };
+  const auto turning = [&](int r) { return turn[r] >= static_cast<double>(kTurningAngle); };
+  for (int r = 0; r < m; ++r) {
+    if (!turning(r) || near_cusp(runs[r])) continue;
+    // The apex among the turning runs within ±s: the one that folds most (the first of equals).
+    bool apex = true;
+    for (int offset = -s; offset <= s && apex; ++offset) {
+      const int q = at(r, offset, m, closed);
+      if (offset == 0 || q < 0 || q >= m || !turning(q)) continue;
+      const double tolerance = error[r] + error[q];
+      apex = !(fold[q] > fold[r] + tolerance) && !(offset < 0 && fold[q] >= fold[r] - tolerance);
+    }
+    if (apex) detection.turning_points.push_back(runs[r]);
+  }
+  std::sort(detection.turning_points.begin(), detection.turning_points.end());
+  detection.cusps.insert(detection.cusps.end(), detection.turning_points.begin(), detection.turning_points.end());
+  std::sort(detection.cusps.begin(), detection.cusps.end());
+}
+
 }  // namespace
 
 float chord_ratio_curvature(std::span<const glm::vec3> points, bool closed, int i, int k) {
@@ -219,6 +272,7 @@ CuspDetection detect_cusps_chord_ratio(std::span<const glm::vec3> points, bool c
     }
     if (maximum) detection.cusps.push_back(i);
   }
+  add_turning_points(points, closed, k, detection);
   return detection;
 }
 
@@ -267,6 +321,7 @@ CuspDetection detect_dominant_points_teh_chin(std::span<const glm::vec3> points,
     detection.significance[i] = static_cast<float>(value[i]);
     if (kept[i]) detection.cusps.push_back(i);
   }
+  add_turning_points(points, closed, 1, detection);
   return detection;
 }
 

@@ -59,6 +59,19 @@
 //    maximum error 0.74 that the literature reports for Teh–Chin; traversed the other way its
 //    many exact ties resolve differently and give 18 points (ISE 6.79).
 //
+// 3. Turning points, added to the cusps of both detectors: where the motion doubles back along
+//    itself (a punch, a piston stroke, an out-and-back), the chord P_{i−k}P_{i+k} runs along the
+//    very line P_i lies on, so d_ik = 0 and c_ik = 0 (Teh–Chin drops such a sample too when the
+//    capture repeats it: a zero step has no 1-curvature), and the turn would be cut off. The rule,
+//    with s = k (chord ratio) or 1 (Teh–Chin), on the curve with every run of consecutive equal
+//    samples (a pause) taken as one sample, its first: the incoming direction a = P_i − P_{i−s}
+//    and the outgoing one b = P_{i+s} − P_i turn by at least kTurningAngle (a turning sample);
+//    of the turning samples within ±s, the turning point is the one where the path folds back
+//    most, 1 − |a + b| / (|a| + |b|) (the apex: beside it one arm is short), the first of those
+//    equal within float rounding; and no cusp of the detector lies within ±s samples (it already
+//    marks that turn). Open curves: samples closer than s to an end are not evaluated. The rule
+//    is invariant under translation, rotation and uniform scale.
+//
 // Points are metres (any consistent unit) in 2D (z = 0) or 3D; at least 3, finite, else
 // InputError. Indices are 0-based sample indices of the given curve.
 #pragma once
@@ -78,8 +91,13 @@ struct ChordRatioParameters {
 
 enum class SignificanceMeasure { KCosine, KCurvature, OneCurvature };
 
+// A turn of at least this much (rad, 150°) doubles the motion back along itself (rule 3 above).
+inline constexpr float kTurningAngle = 2.61799388f;
+
 struct CuspDetection {
-  std::vector<int> cusps;           // sample indices of the cusps (dominant points), ascending
+  std::vector<int> cusps;           // sample indices of the cusps (dominant points), ascending;
+                                    // includes the turning points
+  std::vector<int> turning_points;  // the cusps that rule 3 added, ascending
   std::vector<float> significance;  // per sample: c_ik, or the Teh–Chin measure (0 where not evaluated)
   std::vector<int> support;         // per sample: k used on each side (k_i for Teh–Chin), 0 where not evaluated
 };

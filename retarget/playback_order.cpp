@@ -63,11 +63,9 @@ PlaybackOrder playback_order(const RawCurve& curve, StartRule rule) {
       times[p] = curve.times[sample] + (sample < start ? period : 0.0);
     }
   } else {
-    playback.reversed = rule == StartRule::SmallestX && starts_before(curve, n - 1, 0);
     for (int p = 0; p < n; ++p) {
-      const int sample = playback.reversed ? n - 1 - p : p;
-      playback.order[p] = sample;
-      times[p] = playback.reversed ? first_time + (last_time - curve.times[sample]) : curve.times[sample];
+      playback.order[p] = p;
+      times[p] = curve.times[p];
     }
   }
   playback.times.resize(n);

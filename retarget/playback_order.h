@@ -7,17 +7,18 @@
 //   go to the smallest y, then to the earliest sample.
 //   * Closed curve: playback starts there and runs in the curve's own direction; the end is the
 //     sample before the start (the loop closes back onto the start).
-//   * Open curve: a motion cannot start in its middle, so the rule picks between the two ends
-//     only, the same way (smaller x, then smaller y, then the first sample). When the last sample
-//     wins, the curve is played backwards, last sample to first.
+//   * Open curve: the rule does not apply. A closed loop has no first sample in time that
+//     matters, so the paper's rule is free to say where playback begins; an open motion (a
+//     punch, a stroke) has a beginning and an end in time, and playing it from its other end
+//     would run it backwards (a punch that retracts first). So an open curve is always played
+//     in its samples' time order: e_start is its first sample, e_end its last, whatever their x.
 // - StartRule::CurveOrder: the captured order, index 0 first (open and closed alike).
-// - Playback times keep every captured interval. Played forwards, a sample keeps its captured
-//   time. A closed curve's samples before the start are shifted by one period, the period being
-//   the captured span plus one mean sample interval for the closing step:
-//   period = (t_last − t_first) · n / (n − 1). Played backwards, sample p is at
-//   t_first + (t_last − t_{order[p]}), so the motion still begins at the captured first time.
-//   Times are computed in double; where float cannot tell two of them apart the later one is
-//   moved to the next float up, so they always strictly increase.
+// - Playback times keep every captured interval: a sample keeps its captured time, except that
+//   a closed curve's samples before the start are shifted by one period, the period being the
+//   captured span plus one mean sample interval for the closing step:
+//   period = (t_last − t_first) · n / (n − 1). Times are computed in double; where float cannot
+//   tell two of them apart the later one is moved to the next float up, so they always strictly
+//   increase.
 // Contract: the curve must have at least 3 samples, one time per sample, strictly increasing,
 // else InputError.
 #pragma once
@@ -32,7 +33,6 @@ enum class StartRule { SmallestX, CurveOrder };
 struct PlaybackOrder {
   std::vector<int> order;  // order[p]: the RawCurve sample played p-th (a permutation of 0..n-1)
   std::vector<float> times;  // s, times[p]: when order[p] is played; strictly increasing
-  bool reversed = false;   // open curve played last sample to first
   float period = 0.0f;     // s, closed curves: one loop, times.front() to the start again; else 0
   int start() const { return order.front(); }  // e_start, a RawCurve sample index
   int end() const { return order.back(); }     // e_end

@@ -113,6 +113,13 @@ void fit_least_squares(const PlayedCurve& curve, const Stretch& stretch, double 
 }
 
 void validate(const RawCurve& curve, const VectorizeOptions& options) {
+  // Checked before the parameters: a curve that never moves has no k or D that would fit it, and
+  // saying so beats a complaint about k.
+  const glm::vec3 first = curve.points.front();
+  if (std::all_of(curve.points.begin(), curve.points.end(), [&](glm::vec3 p) { return p == first; }))
+    throw InputError("curve: all " + std::to_string(curve.points.size()) + " samples are the same point (" +
+                     shown_float(first.x) + ", " + shown_float(first.y) + ", " + shown_float(first.z) +
+                     "): the effector never moved, so there is no motion to vectorize");
   if (!std::isfinite(options.distance) || options.distance <= 0.0f)
     throw InputError("distance: expected the fitting threshold D in metres, a finite number > 0, got " +
                      shown_float(options.distance));

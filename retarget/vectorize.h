@@ -27,8 +27,9 @@
 // Properties: a straight stretch gives its two ends only; a polygon sampled along its sides,
 // with its corners as cusps, gives its corners (and the start where it is not a corner).
 //
-// Contract: the curve must satisfy RawCurve's contract (≥ 3 samples, strictly increasing times);
-// options are validated: D > 0 and finite ("distance"), tangent_window ≥ 1, the chord-ratio k and
+// Contract: the curve must satisfy RawCurve's contract (≥ 3 samples, strictly increasing times)
+// and move (a curve whose samples are all one point is an InputError that says so); options are
+// validated: D > 0 and finite ("distance"), tangent_window ≥ 1, the chord-ratio k and
 // threshold as in validate_chord_ratio_parameters ("k", "threshold"). Violations are InputError
 // naming the parameter.
 #pragma once

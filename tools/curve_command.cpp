@@ -53,7 +53,7 @@ void add_vectorize_options(CLI::App& command, VectorizeCli& cli) {
   command.add_option("--measure", cli.measure, "teh-chin: k-cosine | k-curvature | 1-curvature")->capture_default_str();
   command.add_option("--D", cli.distance, "Line-fitting distance threshold D in metres (default: 2% of the curve's bounding-box diagonal)");
   command.add_option("--fit", cli.fit, "tangent (paper III.B) | least-squares (paper IV.A)")->capture_default_str();
-  command.add_option("--start", cli.start, "smallest-x (paper III.B) | curve-order")->capture_default_str();
+  command.add_option("--start", cli.start, "Where a closed curve starts: smallest-x (paper III.B) | curve-order; an open curve always starts at its first sample")->capture_default_str();
   command.add_option("--surface", cli.surface, "Motion surface: auto | plane | sphere")->capture_default_str();
   command.add_option("--grid", cli.grid, "Source grid cells MxN (rows x columns)")->capture_default_str();
 }

@@ -15,6 +15,7 @@
 namespace crowd::retarget {
 namespace {
 
+using ::testing::Contains;
 using ::testing::ElementsAre;
 using ::testing::ElementsAreArray;
 using ::testing::HasSubstr;
@@ -50,6 +51,71 @@ std::vector<glm::vec3> irregular_curve() {
     }
   }
   return points;
+}
+
+// An out-and-back stroke along a slanted line in 3D (a punch): `out` steps of 0.02 m out, the
+// turn sample repeated `pause` extra times, then back along a line `drift` m off the way out.
+std::vector<glm::vec3> punch(int out, int pause, float drift = 0.0f) {
+  const glm::vec3 direction = glm::normalize(glm::vec3(0.8f, 0.3f, -0.52f));
+  const glm::vec3 side = glm::normalize(glm::cross(direction, glm::vec3(0, 1, 0)));
+  std::vector<glm::vec3> points;
+  for (int i = 0; i <= out; ++i) points.push_back(0.02f * float(i) * direction);
+  for (int i = 0; i < pause; ++i) points.push_back(points.back());
+  for (int i = out - 1; i >= 0; --i)
+    points.push_back(0.02f * float(i) * direction + drift * float(out - i) / float(out) * side);
+  return points;
+}
+
+// --- turning points ---------------------------------------------------------------------------
+
+TEST(TurningPoints, AnOutAndBackStrokeKeepsItsTurnWithEitherDetector) {
+  // The turn is sample 10; with one repeated sample there, the chord ratio sees c = 0 around it.
+  for (const int pause : {0, 1, 3}) {
+    for (const float drift : {0.0f, 0.004f}) {
+      const auto points = punch(10, pause, drift);
+      const CuspDetection paper = detect_cusps_chord_ratio(points, false, {.k = 3, .threshold = 0.25f});
+      EXPECT_THAT(paper.cusps, Contains(10)) << "pause " << pause << " drift " << drift;
+      EXPECT_EQ(paper.cusps.size(), 1u) << "pause " << pause << " drift " << drift;
+      const CuspDetection teh_chin = detect_dominant_points_teh_chin(points, false);
+      EXPECT_THAT(teh_chin.cusps, Contains(10)) << "pause " << pause << " drift " << drift;
+    }
+  }
+  // Without the rule the repeated turn sample is invisible to the chord ratio: c = 0 next to it.
+  const auto points = punch(10, 1);
+  const CuspDetection paper = detect_cusps_chord_ratio(points, false, {.k = 3, .threshold = 0.25f});
+  EXPECT_LT(paper.significance[10], 1e-5f);
+  EXPECT_THAT(paper.turning_points, ElementsAre(10));
+}
+
+TEST(TurningPoints, TheTurningAngleIsTheThreshold) {
+  // Two straight arms meeting at P_10, turning by just over and just under kTurningAngle (float
+  // rounding of the points moves the measured angle by ~1e-7 rad, so the margin is 1e-4 rad);
+  // arms of unequal length, so the chord ratio stays small (≈ 0.06) and only rule 3 can fire.
+  for (const float margin : {1e-4f, -1e-4f}) {
+    const float turn = kTurningAngle + margin;
+    std::vector<glm::vec3> points;
+    for (int i = 0; i <= 10; ++i) points.emplace_back(0.3f * float(i), 0.0f, 0.0f);
+    const glm::vec3 back(std::cos(turn), std::sin(turn), 0.0f);
+    for (int i = 1; i <= 4; ++i) points.push_back(points[10] + 0.03f * float(i) * back);
+    const CuspDetection detection = detect_cusps_chord_ratio(points, false, {.k = 3, .threshold = 0.25f});
+    EXPECT_LT(detection.significance[10], 0.1f);
+    if (margin > 0.0f)
+      EXPECT_THAT(detection.turning_points, ElementsAre(10));
+    else
+      EXPECT_THAT(detection.turning_points, IsEmpty());
+    EXPECT_EQ(detection.cusps, detection.turning_points);
+  }
+}
+
+TEST(TurningPoints, InvariantUnderSimilarityAndAbsentFromSmoothOrCorneredCurves) {
+  const auto points = punch(12, 2, 0.003f);
+  const auto reference = detect_cusps_chord_ratio(points, false, {.k = 2, .threshold = 0.25f}).cusps;
+  const auto moved = test::transformed(points, test::rotation(1.1, {0.2, 1, 0.4}), 7.5, {3, -2, 1});
+  EXPECT_EQ(detect_cusps_chord_ratio(moved, false, {.k = 2, .threshold = 0.25f}).cusps, reference);
+  // A circle turns smoothly and a square turns by 90°: no turning points on either.
+  EXPECT_THAT(detect_cusps_chord_ratio(test::circle(60, 1.0f), true, {.k = 3, .threshold = 0.25f}).turning_points,
+              IsEmpty());
+  EXPECT_THAT(detect_dominant_points_teh_chin(test::square(5, 1.0f), true).turning_points, IsEmpty());
 }
 
 // --- the paper's chord-length ratio -------------------------------------------------------------

@@ -30,7 +30,6 @@ TEST(PlaybackOrder, ClosedCurveStartsAtTheSmallestXAndEndsJustBeforeIt) {
   EXPECT_THAT(playback.order, ElementsAre(3, 4, 0, 1, 2));
   EXPECT_EQ(playback.start(), 3);
   EXPECT_EQ(playback.end(), 2);
-  EXPECT_FALSE(playback.reversed);
   // period = 2 s · 5 / 4: the captured span plus one mean interval for the closing step.
   EXPECT_FLOAT_EQ(playback.period, 2.5f);
   EXPECT_THAT(playback.times, ElementsAre(1.5f, 2.0f, 2.5f, 3.0f, 3.5f));
@@ -52,30 +51,28 @@ TEST(PlaybackOrder, CurveOrderKeepsTheCapturedOrder) {
   RawCurve open = curve;
   open.closed = false;
   const PlaybackOrder forwards = playback_order(open, StartRule::CurveOrder);
-  EXPECT_FALSE(forwards.reversed);
   EXPECT_EQ(forwards.period, 0.0f);
   EXPECT_EQ(forwards.times, curve.times);
 }
 
-TEST(PlaybackOrder, OpenCurveStartsAtTheEndWithSmallerX) {
-  // The smallest x overall is inside (sample 1); an open curve still starts at an end.
-  const RawCurve forwards = with_times({{0, 0, 0}, {-5, 1, 0}, {3, 0, 0}}, {0.0f, 0.25f, 1.0f}, false);
-  const PlaybackOrder a = playback_order(forwards);
-  EXPECT_THAT(a.order, ElementsAre(0, 1, 2));
-  EXPECT_FALSE(a.reversed);
-  EXPECT_THAT(a.times, ElementsAre(0.0f, 0.25f, 1.0f));
+TEST(PlaybackOrder, OpenCurveIsPlayedInItsTimeOrderWhateverItsX) {
+  // The smallest x is inside (sample 1), and the last sample's x is smaller than the first's:
+  // an open motion still runs forwards in time, from its first sample to its last.
+  for (const StartRule rule : {StartRule::SmallestX, StartRule::CurveOrder}) {
+    const RawCurve forwards = with_times({{0, 0, 0}, {-5, 1, 0}, {3, 0, 0}}, {0.0f, 0.25f, 1.0f}, false);
+    const PlaybackOrder a = playback_order(forwards, rule);
+    EXPECT_THAT(a.order, ElementsAre(0, 1, 2));
+    EXPECT_THAT(a.times, ElementsAre(0.0f, 0.25f, 1.0f));
 
-  const RawCurve backwards = with_times({{3, 0, 0}, {-5, 1, 0}, {0, 0, 0}}, {0.0f, 0.25f, 1.0f}, false);
-  const PlaybackOrder b = playback_order(backwards);
-  EXPECT_THAT(b.order, ElementsAre(2, 1, 0));
-  EXPECT_TRUE(b.reversed);
-  EXPECT_EQ(b.start(), 2);
-  EXPECT_EQ(b.end(), 0);
-  // Captured intervals 0.25, 0.75 played in reverse from the first captured time.
-  EXPECT_THAT(b.times, ElementsAre(0.0f, 0.75f, 1.0f));
-
-  const RawCurve tie = with_times({{0, 1, 0}, {5, 5, 0}, {0, 0, 0}}, {0, 1, 2}, false);
-  EXPECT_TRUE(playback_order(tie).reversed);  // equal x: the smaller y (the last sample)
+    // A punch: out along -x, back along +x. Its end has the smaller x, and it must not retract first.
+    const RawCurve punch = with_times({{3, 0, 0}, {-5, 1, 0}, {0, 0, 0}}, {0.0f, 0.25f, 1.0f}, false);
+    const PlaybackOrder b = playback_order(punch, rule);
+    EXPECT_THAT(b.order, ElementsAre(0, 1, 2));
+    EXPECT_EQ(b.start(), 0);
+    EXPECT_EQ(b.end(), 2);
+    EXPECT_THAT(b.times, ElementsAre(0.0f, 0.25f, 1.0f));
+    EXPECT_EQ(b.period, 0.0f);
+  }
 }
 
 TEST(PlaybackOrder, TimesStayStrictlyIncreasingWhereFloatRounds) {

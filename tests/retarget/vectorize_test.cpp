@@ -60,20 +60,39 @@ TEST(Vectorize, StraightLineGivesItsTwoEnds) {
   }
 }
 
-TEST(Vectorize, OpenCurveStartingAtItsLargerXEndIsPlayedBackwards) {
+TEST(Vectorize, OpenCurveStartingAtItsLargerXEndKeepsItsTimeOrder) {
   std::vector<glm::vec3> line;
   for (int i = 0; i < 10; ++i) line.emplace_back(5.0f - 0.5f * float(i), 0.2f * float(i), 0.0f);
   const RawCurve curve = test::curve_of(line, false);
-  const Vectorization v = vectorize(curve, paper(0.01f));
-  EXPECT_TRUE(v.playback.reversed);
-  EXPECT_THAT(v.vertices, ElementsAre(9, 0));
-  const auto vertices = vector_vertices(curve, v);
-  ASSERT_EQ(vertices.size(), 2u);
-  EXPECT_EQ(vertices[0].source_index, 9);
-  EXPECT_EQ(vertices[0].position, line[9]);
-  EXPECT_FLOAT_EQ(vertices[0].time, 0.0f);
-  EXPECT_FLOAT_EQ(vertices[1].time, 0.3f);
-  EXPECT_EQ(vectorize(curve, {.start = StartRule::CurveOrder, .distance = 0.01f}).vertices, (std::vector<int>{0, 9}));
+  for (const StartRule rule : {StartRule::SmallestX, StartRule::CurveOrder}) {
+    VectorizeOptions options = paper(0.01f);
+    options.start = rule;
+    const Vectorization v = vectorize(curve, options);
+    EXPECT_THAT(v.vertices, ElementsAre(0, 9));
+    const auto vertices = vector_vertices(curve, v);
+    ASSERT_EQ(vertices.size(), 2u);
+    EXPECT_EQ(vertices[0].source_index, 0);
+    EXPECT_EQ(vertices[0].position, line[0]);
+    EXPECT_FLOAT_EQ(vertices[0].time, curve.times[0]);
+    EXPECT_FLOAT_EQ(vertices[1].time, curve.times[9]);
+  }
+}
+
+TEST(Vectorize, AnOutAndBackStrokeKeepsItsTurningPoint) {
+  // 0.2 m out, one repeated sample at the turn, 0.2 m back: without the turning-point rule the
+  // polyline was its two ends and missed the turn by 0.196 m.
+  std::vector<glm::vec3> stroke;
+  for (int i = 0; i <= 10; ++i) stroke.emplace_back(0.1f + 0.02f * float(i), 0.05f * std::sin(0.0f), 0.0f);
+  stroke.push_back(stroke.back());
+  for (int i = 9; i >= 0; --i) stroke.emplace_back(0.1f + 0.02f * float(i) + 0.0004f, 0.0f, 0.0f);
+  const RawCurve curve = test::curve_of(stroke, false);
+  for (const CuspMethod method : {CuspMethod::ChordRatio, CuspMethod::TehChin}) {
+    VectorizeOptions options = paper(0.005f);
+    options.cusp_method = method;
+    const Vectorization v = vectorize(curve, options);
+    EXPECT_THAT(v.vertices, ElementsAre(0, 10, 21)) << to_string(method);
+    EXPECT_LE(polyline_deviation(curve, v), 0.005) << to_string(method);
+  }
 }
 
 TEST(Vectorize, SquareCornersAreItsVertices) {
@@ -209,6 +228,24 @@ TEST(Vectorize, ValidatesParametersByName) {
   short_curve.times.resize(2);
   EXPECT_THAT([&] { (void)vectorize(short_curve, paper(0.1f)); },
               ThrowsMessage<InputError>(HasSubstr("expected at least 3 samples, got 2")));
+}
+
+TEST(Vectorize, ACurveThatNeverMovesIsRefusedSayingSo) {
+  // k = 6 would not fit 5 samples either: the message must be about the motion, not about k.
+  for (const bool closed : {false, true}) {
+    const RawCurve still = test::curve_of(std::vector<glm::vec3>(5, glm::vec3(0.25f, -1.5f, 0.0f)), closed);
+    for (const CuspMethod method : {CuspMethod::ChordRatio, CuspMethod::TehChin}) {
+      VectorizeOptions options = paper(0.1f, 6);
+      options.cusp_method = method;
+      EXPECT_THAT([&] { (void)vectorize(still, options); },
+                  ThrowsMessage<InputError>(StartsWith("curve: all 5 samples are the same point (0.25, -1.5, 0): "
+                                                       "the effector never moved")));
+    }
+  }
+  // One sample off the others is motion.
+  std::vector<glm::vec3> almost(5, glm::vec3(0.0f));
+  almost[2].x = 1e-3f;
+  EXPECT_NO_THROW((void)vectorize(test::curve_of(almost, false), paper(1e-4f, 1)));
 }
 
 TEST(Vectorize, NamesAndRecordedParameters) {

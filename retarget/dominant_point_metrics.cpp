@@ -24,6 +24,14 @@ double distance_to_line(DVec3 p, DVec3 a, DVec3 b) {
   return glm::length(glm::cross(p - a, chord)) / std::sqrt(length2);
 }
 
+// Distance from p to the segment from a to b (to a itself when a == b).
+double distance_to_segment(DVec3 p, DVec3 a, DVec3 b) {
+  const DVec3 chord = b - a;
+  const double length2 = glm::dot(chord, chord);
+  const double t = length2 > 0.0 ? std::clamp(glm::dot(p - a, chord) / length2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + t * chord));
+}
+
 std::vector<int> validated(std::span<const glm::vec3> points, bool closed, std::span<const int> dominant) {
   const int n = static_cast<int>(points.size());
   validate_curve_points(points);
@@ -50,8 +58,16 @@ std::vector<int> validated(std::span<const glm::vec3> points, bool closed, std::
 
 }  // namespace
 
+std::string to_string(ErrorMeasure measure) { return measure == ErrorMeasure::Line ? "line" : "segment"; }
+
+ErrorMeasure parse_error_measure(std::string_view name, const std::string& where) {
+  if (name == "line") return ErrorMeasure::Line;
+  if (name == "segment") return ErrorMeasure::Segment;
+  throw InputError(where + ": expected \"line\" or \"segment\", got \"" + std::string(name) + "\"");
+}
+
 DominantPointMetrics dominant_point_metrics(std::span<const glm::vec3> points, bool closed,
-                                            std::span<const int> dominant) {
+                                            std::span<const int> dominant, ErrorMeasure measure) {
   const std::vector<int> indices = validated(points, closed, dominant);
   const int n = static_cast<int>(points.size());
   DominantPointMetrics metrics;
@@ -65,7 +81,8 @@ DominantPointMetrics dominant_point_metrics(std::span<const glm::vec3> points, b
     const int to = d + 1 < indices.size() ? indices[d + 1] : indices.front() + n;  // closed: around the wrap
     const DVec3 a(points[from]), b(points[to % n]);
     for (int j = from + 1; j < to; ++j) {
-      const double error = distance_to_line(DVec3(points[j % n]), a, b);
+      const DVec3 p(points[j % n]);
+      const double error = measure == ErrorMeasure::Line ? distance_to_line(p, a, b) : distance_to_segment(p, a, b);
       metrics.integral_square_error += error * error;
       metrics.max_error = std::max(metrics.max_error, error);
     }

@@ -7,9 +7,12 @@
 //   - maximum error E_max = max e_j;
 //   - figure of merit FOM = CR / ISE.
 // Decisions:
-//   - e_j is measured to the infinite line through the bracketing pair, as in the literature
-//     (this reproduces the published ISE 5.01 of Wu's 17 points on the chromosome curve); when the
-//     pair coincides, to that point. In 3D, the distance to the line in space.
+//   - e_j is measured, by default, to the infinite line through the bracketing pair, as in the
+//     literature (this reproduces the published ISE 5.01 of Wu's 17 points on the chromosome
+//     curve); when the pair coincides, to that point. In 3D, the distance to the line in space.
+//     ErrorMeasure::Segment measures it to the segment between the pair instead (the polyline a
+//     VectorCurve plays): never less than the line distance, and what the vectorization's
+//     guarantee (retarget/vectorize.h) bounds by D.
 //   - Open curves: both end samples are always dominant (a polyline cannot leave them out); they
 //     are added when missing and n_d counts them. Closed curves: the last dominant point brackets
 //     the samples up to the first one around the wrap; at least 2 dominant points.
@@ -20,6 +23,8 @@
 #pragma once
 #include <optional>
 #include <span>
+#include <string>
+#include <string_view>
 
 #include <glm/vec3.hpp>
 
@@ -34,7 +39,13 @@ struct DominantPointMetrics {
   std::optional<double> figure_of_merit;    // nullopt when the ISE is 0 (FOM infinite)
 };
 
+enum class ErrorMeasure { Line, Segment };
+
+std::string to_string(ErrorMeasure measure);  // "line", "segment"
+// The inverse; anything else is an InputError naming `where` and the accepted names.
+ErrorMeasure parse_error_measure(std::string_view name, const std::string& where);
+
 DominantPointMetrics dominant_point_metrics(std::span<const glm::vec3> points, bool closed,
-                                            std::span<const int> dominant);
+                                            std::span<const int> dominant, ErrorMeasure measure = ErrorMeasure::Line);
 
 }  // namespace crowd::retarget

@@ -112,6 +112,42 @@ void fit_least_squares(const PlayedCurve& curve, const Stretch& stretch, double 
   positions.push_back(stretch.last);
 }
 
+// Distance from q to the segment from a to b (to a when they coincide).
+double distance_to_segment(DVec3 q, DVec3 a, DVec3 b) {
+  const DVec3 ab = b - a;
+  const double length2 = glm::dot(ab, ab);
+  const double t = length2 > 0.0 ? std::clamp(glm::dot(q - a, ab) / length2, 0.0, 1.0) : 0.0;
+  return glm::length(q - (a + t * ab));
+}
+
+// The guarantee (vectorize.h, step 4): appends to `out` the vertices after `first` up to and
+// including `last`, splitting the segment at its farthest sample while one lies beyond D.
+// Distances closer than this times the coordinates' magnitude are ties, broken toward the earlier
+// sample: about 8 float steps, what rounding the input points can move a distance by, so that a
+// moved copy of a curve cannot pick the other of two (nearly) symmetric samples.
+constexpr double kTieFraction = 1e-6;
+
+double magnitude(DVec3 p) { return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}); }
+
+void split_to_distance(const PlayedCurve& curve, int first, int last, double distance, std::vector<int>& out) {
+  int farthest = -1;
+  double worst = 0.0;
+  const double tie = kTieFraction * std::max(magnitude(curve[first]), magnitude(curve[last]));
+  for (int j = first + 1; j < last; ++j) {
+    const double d = distance_to_segment(curve[j], curve[first], curve[last]);
+    if (d > distance && (farthest < 0 || d > worst + tie + kTieFraction * magnitude(curve[j]))) {
+      worst = d;
+      farthest = j;
+    }
+  }
+  if (farthest >= 0) {
+    split_to_distance(curve, first, farthest, distance, out);
+    split_to_distance(curve, farthest, last, distance, out);
+  } else {
+    out.push_back(last);
+  }
+}
+
 void validate(const RawCurve& curve, const VectorizeOptions& options) {
   // Checked before the parameters: a curve that never moves has no k or D that would fit it, and
   // saying so beats a complaint about k.
@@ -173,6 +209,11 @@ Vectorization vectorize(const RawCurve& curve, const VectorizeOptions& options) 
     else
       fit_least_squares(played, stretch, distance, positions);
   }
+  // Step 4: no raw sample farther than D from its segment of the polyline.
+  std::vector<int> within_distance = {0};
+  for (std::size_t v = 0; v + 1 < positions.size(); ++v)
+    split_to_distance(played, positions[v], positions[v + 1], distance, within_distance);
+  positions = std::move(within_distance);
   if (curve.closed) positions.pop_back();  // position n is the start: the implicit wrap segment
 
   result.positions = std::move(positions);

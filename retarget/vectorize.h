@@ -22,6 +22,11 @@
 //      D; the last sample that fits ends the segment and starts the next.
 //    In both, a vertex is a sample (not its projection on a fitted line), so it keeps its
 //    captured time and playback keeps the captured speed.
+// 4. The guarantee: every raw sample lies within D of the polyline's segment between the two
+//    vertices that bracket it in playback order. The tangent fit measures D to a line through a
+//    stretch's vertex, not to the chord that the polyline draws, so a chord may stray further
+//    (up to about 2 D on a smooth arc, more at a sharp turn inside a stretch); such a segment is
+//    split at its farthest sample, and the halves again, until every sample is within D.
 // Closed curves: vertices run in playback order from the start; the segment from the last
 // vertex back to the start is implicit (VectorCurve's wrap segment).
 // Properties: a straight stretch gives its two ends only; a polygon sampled along its sides,

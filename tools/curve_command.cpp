@@ -41,8 +41,18 @@ struct VectorizeCli {
   std::string surface = "auto";
   std::string grid = "8x8";
   std::string output;
+  std::string error_to = "line";
   bool json = false;
 };
+
+// The ISE and maximum error are distances to the infinite lines through consecutive dominant
+// points by default (as the literature reports them), or to the segments between them.
+void add_error_measure_option(CLI::App& command, std::string& error_to) {
+  command.add_option("--error-to", error_to,
+                     "Measure each sample's error to the line through its two dominant points (line, as the "
+                     "literature does) or to the segment between them (segment, the polyline that is played)")
+      ->capture_default_str();
+}
 
 void add_vectorize_options(CLI::App& command, VectorizeCli& cli) {
   add_curve_input_options(command, cli.input);
@@ -102,8 +112,9 @@ retarget::VectorCurveOptions vector_curve_options(const VectorizeCli& cli, const
   return options;
 }
 
-nlohmann::json metrics_json(const retarget::DominantPointMetrics& m) {
+nlohmann::json metrics_json(const retarget::DominantPointMetrics& m, retarget::ErrorMeasure measure) {
   nlohmann::json out = {{"points", m.points},
+                        {"error_to", retarget::to_string(measure)},
                         {"dominant", m.dominant},
                         {"cr", m.compression_ratio},
                         {"ise", m.integral_square_error},
@@ -112,8 +123,10 @@ nlohmann::json metrics_json(const retarget::DominantPointMetrics& m) {
   return out;
 }
 
-void print_metrics(const retarget::DominantPointMetrics& m) {
+void print_metrics(const retarget::DominantPointMetrics& m, retarget::ErrorMeasure measure) {
   std::printf("points:     %d\n", m.points);
+  std::printf("errors to:  %s\n", measure == retarget::ErrorMeasure::Line ? "the lines through the dominant points"
+                                                                           : "the segments between the dominant points");
   std::printf("dominant:   %d\n", m.dominant);
   std::printf("CR:         %.4f\n", m.compression_ratio);
   std::printf("ISE:        %.4f\n", m.integral_square_error);
@@ -130,17 +143,18 @@ int run_vectorize(const VectorizeCli& cli) {
   const auto options = vector_curve_options(cli, raw);
   const auto built = retarget::build_vector_curve(raw, options);
   const auto& vertices = built.vectorization.vertices;
-  const auto metrics = retarget::dominant_point_metrics(raw.points, raw.closed, sorted_indices(vertices));
+  const auto measure = retarget::parse_error_measure(cli.error_to, "--error-to");
+  const auto metrics = retarget::dominant_point_metrics(raw.points, raw.closed, sorted_indices(vertices), measure);
   const auto& cusp_indices = built.vectorization.cusps.cusps;
   // A closed curve needs two dominant points for a chord (a circle has no cusps at all).
   std::optional<retarget::DominantPointMetrics> cusp_metrics;
   if (!raw.closed || cusp_indices.size() >= 2)
-    cusp_metrics = retarget::dominant_point_metrics(raw.points, raw.closed, cusp_indices);
+    cusp_metrics = retarget::dominant_point_metrics(raw.points, raw.closed, cusp_indices, measure);
   if (!cli.output.empty()) engine::write_file_atomically(cli.output, retarget::write_vector_curve_json(built.curve));
   const auto cusps = static_cast<int>(cusp_indices.size());
   if (cli.json) {
-    auto out = metrics_json(metrics);
-    out["cusp_metrics"] = cusp_metrics ? metrics_json(*cusp_metrics) : nlohmann::json(nullptr);
+    auto out = metrics_json(metrics, measure);
+    out["cusp_metrics"] = cusp_metrics ? metrics_json(*cusp_metrics, measure) : nlohmann::json(nullptr);
     out["cusps"] = cusps;
     out["vertices"] = vertices.size();
     out["closed"] = raw.closed;
@@ -154,10 +168,10 @@ int run_vectorize(const VectorizeCli& cli) {
     std::printf("cusps:      %d\n", cusps);
     std::printf("vertices:   %zu\n", vertices.size());
     std::printf("-- the vectorized polyline (its vertices as dominant points):\n");
-    print_metrics(metrics);
+    print_metrics(metrics, measure);
     if (cusp_metrics) {
       std::printf("-- the cusps alone as dominant points:\n");
-      print_metrics(*cusp_metrics);
+      print_metrics(*cusp_metrics, measure);
     } else {
       std::printf("-- the cusps alone: fewer than two on a closed curve, no metrics\n");
     }
@@ -192,18 +206,20 @@ std::vector<int> parse_indices(const std::string& text) {
 struct MetricsCli {
   CurveInputOptions input;
   std::string dominant;
+  std::string error_to = "line";
   bool json = false;
 };
 
 int run_metrics(const MetricsCli& cli) {
   const auto raw = read_curve_input(cli.input);
-  const auto metrics = retarget::dominant_point_metrics(raw.points, raw.closed, parse_indices(cli.dominant));
+  const auto measure = retarget::parse_error_measure(cli.error_to, "--error-to");
+  const auto metrics = retarget::dominant_point_metrics(raw.points, raw.closed, parse_indices(cli.dominant), measure);
   if (cli.json) {
-    std::printf("%s\n", metrics_json(metrics).dump().c_str());
+    std::printf("%s\n", metrics_json(metrics, measure).dump().c_str());
   } else {
     std::printf("curve:      %s (%s, %zu samples)\n", cli.input.path.c_str(), raw.closed ? "closed" : "open",
                 raw.points.size());
-    print_metrics(metrics);
+    print_metrics(metrics, measure);
   }
   return kExitSuccess;
 }
@@ -257,12 +273,14 @@ Command add_curve_command(CLI::App& app) {
   auto* vectorize = curve->add_subcommand("vectorize", "Find cusps, vectorize, print metrics, write a VectorCurve");
   add_vectorize_options(*vectorize, *vectorize_cli);
   vectorize->add_option("-o,--output", vectorize_cli->output, "Write the VectorCurve JSON here");
+  add_error_measure_option(*vectorize, vectorize_cli->error_to);
   vectorize->add_flag("--json", vectorize_cli->json, "Print the metrics as one JSON object");
 
   auto metrics_cli = std::make_shared<MetricsCli>();
   auto* metrics = curve->add_subcommand("metrics", "Metrics of a given set of dominant points (0-based indices)");
   add_curve_input_options(*metrics, metrics_cli->input);
   metrics->add_option("--dominant", metrics_cli->dominant, "Dominant point indices i,j,k,...")->required();
+  add_error_measure_option(*metrics, metrics_cli->error_to);
   metrics->add_flag("--json", metrics_cli->json, "Print the metrics as one JSON object");
 
   auto plot_cli = std::make_shared<PlotCli>();

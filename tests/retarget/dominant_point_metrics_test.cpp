@@ -59,6 +59,27 @@ TEST(DominantPointMetrics, ClosedCurveByHandIncludingTheWrap) {
   EXPECT_NEAR(wrap.integral_square_error, 6.0, 1e-12);
 }
 
+TEST(DominantPointMetrics, SegmentDistancesCountWhatLiesBeyondTheChordsEnds) {
+  // An out-and-back: samples beyond the chord's far end are on its line (error 0) but 1 and 2
+  // from its segment.
+  const std::vector<glm::vec3> back = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}, {3, 0, 0}, {2, 0, 0}};
+  const DominantPointMetrics lines = dominant_point_metrics(back, false, std::vector<int>{});
+  EXPECT_DOUBLE_EQ(lines.integral_square_error, 0.0);
+  const DominantPointMetrics segments = dominant_point_metrics(back, false, std::vector<int>{}, ErrorMeasure::Segment);
+  EXPECT_DOUBLE_EQ(segments.integral_square_error, 0.0 + 0.0 + 1.0 + 4.0 + 1.0);  // (3,0), (4,0), (3,0) beyond (2,0)
+  EXPECT_DOUBLE_EQ(segments.max_error, 2.0);
+  // Where every sample projects inside its chord the two measures agree.
+  for (const auto& dominant : {std::vector<int>{}, std::vector<int>{1}, std::vector<int>{2}}) {
+    const auto a = dominant_point_metrics(kZigzag, false, dominant);
+    const auto b = dominant_point_metrics(kZigzag, false, dominant, ErrorMeasure::Segment);
+    EXPECT_DOUBLE_EQ(a.integral_square_error, b.integral_square_error);
+  }
+  for (const auto measure : {ErrorMeasure::Line, ErrorMeasure::Segment})
+    EXPECT_EQ(parse_error_measure(to_string(measure), "--error-to"), measure);
+  EXPECT_THAT([] { (void)parse_error_measure("chord", "--error-to"); },
+              ThrowsMessage<InputError>(StartsWith("--error-to: expected \"line\" or \"segment\", got \"chord\"")));
+}
+
 TEST(DominantPointMetrics, CoincidentBracketMeasuresToThePoint) {
   const std::vector<glm::vec3> loop = {{0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {0, 3, 0}};
   const DominantPointMetrics metrics = dominant_point_metrics(loop, true, std::vector<int>{0, 2});

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <random>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -127,7 +128,7 @@ TEST(Vectorize, TangentFitOfACircleStepsByTheAngleThatReachesD) {
   EXPECT_LE(polyline_deviation(curve, v), 0.01 / 3.0);  // ≈ D / 4 on a smooth curve
 }
 
-TEST(Vectorize, LeastSquaresSegmentsAreMaximal) {
+TEST(Vectorize, LeastSquaresSegmentsFitAndNoVertexIsRedundant) {
   const RawCurve curve = test::curve_of(test::circle(180, 2.0f, {1, 1, 0}), true);
   VectorizeOptions options = paper(0.01f, 3, 0.5f);
   options.fit = FitMethod::LeastSquares;
@@ -136,7 +137,8 @@ TEST(Vectorize, LeastSquaresSegmentsAreMaximal) {
   const int n = 180;
   auto ends = v.positions;
   ends.push_back(n);
-  // Each segment's samples fit within D of their least-squares line, and one more sample would not.
+  // Whether samples first..last make one segment: within D of their least-squares line (the fit)
+  // and of their chord (the guarantee), i.e. a stretch vectorize would not break.
   const auto fits = [&](int first, int last) {
     std::vector<glm::vec3> part;
     for (int p = first; p <= last; ++p) part.push_back(curve.points[v.playback.order[p % n]]);
@@ -148,11 +150,12 @@ TEST(Vectorize, LeastSquaresSegmentsAreMaximal) {
   };
   for (std::size_t s = 0; s + 1 < ends.size(); ++s) {
     EXPECT_TRUE(fits(ends[s], ends[s + 1])) << "segment " << s;
+    // Merging a segment with the next one breaks the fit or the guarantee: no vertex is redundant.
     if (s + 2 < ends.size()) {
-      EXPECT_FALSE(fits(ends[s], ends[s + 1] + 1)) << "segment " << s;
+      EXPECT_FALSE(fits(ends[s], ends[s + 2])) << "segments " << s << " and " << s + 1;
     }
   }
-  EXPECT_LE(polyline_deviation(curve, v), 2.0 * 0.01);
+  EXPECT_LE(polyline_deviation(curve, v), 0.01);
 }
 
 TEST(Vectorize, CuspsAreAlwaysVertices) {
@@ -230,6 +233,38 @@ TEST(Vectorize, ValidatesParametersByName) {
               ThrowsMessage<InputError>(HasSubstr("expected at least 3 samples, got 2")));
 }
 
+TEST(Vectorize, EverySampleLiesWithinDOfItsPolylineSegment) {
+  // Noisy wiggly curves, open and closed, in 2D and 3D, with both fits and both detectors: the
+  // guarantee holds for the segment distance, which the metrics report as the maximum error.
+  std::mt19937 random(5);
+  std::normal_distribution<float> noise(0.0f, 0.004f);
+  for (int trial = 0; trial < 12; ++trial) {
+    const bool closed = trial % 2 == 0;
+    std::vector<glm::vec3> points;
+    for (int i = 0; i < 150; ++i) {
+      const float t = 6.2831853f * float(i) / 150.0f;
+      points.emplace_back(0.3f * std::cos(t) + 0.08f * std::cos(5.0f * t + float(trial)) + noise(random),
+                          0.2f * std::sin(t) + 0.05f * std::sin(9.0f * t) + noise(random),
+                          trial % 3 == 0 ? 0.0f : 0.1f * std::sin(3.0f * t) + noise(random));
+    }
+    const RawCurve curve = test::curve_of(points, closed, trial % 3 == 0 ? 2 : 3);
+    for (const FitMethod fit : {FitMethod::Tangent, FitMethod::LeastSquares}) {
+      for (const CuspMethod cusps : {CuspMethod::ChordRatio, CuspMethod::TehChin}) {
+        VectorizeOptions options = paper(0.01f);
+        options.fit = fit;
+        options.cusp_method = cusps;
+        const Vectorization v = vectorize(curve, options);
+        EXPECT_LE(polyline_deviation(curve, v), 0.01) << trial << " " << to_string(fit) << " " << to_string(cusps);
+        if (!closed && v.playback.start() == 0) {
+          std::vector<int> dominant = v.vertices;
+          std::sort(dominant.begin(), dominant.end());
+          EXPECT_LE(dominant_point_metrics(curve.points, false, dominant, ErrorMeasure::Segment).max_error, 0.01);
+        }
+      }
+    }
+  }
+}
+
 TEST(Vectorize, ACurveThatNeverMovesIsRefusedSayingSo) {
   // k = 6 would not fit 5 samples either: the message must be about the motion, not about k.
   for (const bool closed : {false, true}) {
@@ -290,8 +325,8 @@ TEST(Vectorize, Chromosome) {
   // reproduces published values on this curve. The paper's method runs with k = 1, threshold 0.2:
   // on a digital curve every 45° step then is a cusp candidate (c = 0.2), every right angle c = 0.5.
   const Case cases[] = {
-      {"paper k=1 t=0.2 D=0.5 tangent", paper(0.5f, 1, 0.2f), 12, 20, 7.3175},
-      {"paper k=1 t=0.2 D=0.75 least-squares", least_squares, 12, 16, 9.7560},
+      {"paper k=1 t=0.2 D=0.5 tangent", paper(0.5f, 1, 0.2f), 12, 27, 2.1459},
+      {"paper k=1 t=0.2 D=0.75 least-squares", least_squares, 12, 18, 6.1560},
       {"teh-chin D=1 tangent", teh_chin, 15, 17, 6.2261},
   };
   for (const Case& c : cases) {

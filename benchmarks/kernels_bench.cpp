@@ -34,15 +34,18 @@ std::vector<glm::vec3> targets_within(float reach, unsigned seed) {
   return targets;
 }
 
+// The paper's arm with its elbow hinge, as the crowd solves it every frame.
 void BM_TwoBoneIk(benchmark::State& state) {
-  const float lengths[2] = {0.30f, 0.25f};
+  const Skeleton arm = builtin_skeleton("arm2").value();
+  const ChainRig rig = make_chain_rig(arm, arm.chains.front());
+  const IkChain chain = rig.view();
   const auto targets = targets_within(0.55f, 1);
   TwoBoneOptions options;
-  options.pole = {0.0f, -1.0f, 0.0f};
+  options.pole = arm.chains.front().pole.value_or(glm::vec3(0.0f, -1.0f, 0.0f));
   std::size_t i = 0;
   for (auto _ : state) {
     glm::vec3 positions[3] = {{0, 0, 0}, {0.30f, 0, 0}, {0.55f, 0, 0}};
-    benchmark::DoNotOptimize(solve_two_bone(positions, lengths, targets[i++ % kTargets], options));
+    benchmark::DoNotOptimize(solve_two_bone(chain, positions, targets[i++ % kTargets], options));
     benchmark::DoNotOptimize(positions);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));

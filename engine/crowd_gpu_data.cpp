@@ -8,6 +8,7 @@
 #include <glm/gtc/packing.hpp>
 
 #include "retarget/curve_sampling.h"
+#include "retarget/ik_two_bone.h"
 #include "retarget/input_error.h"
 
 namespace crowd::engine {
@@ -176,7 +177,8 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
                                    std::to_string(CROWD_MAX_CHAIN_BONES));
       const auto chain_first = static_cast<std::uint32_t>(data.chain_joints.size());
       for (const int j : chain.joints) data.chain_joints.push_back(static_cast<std::uint32_t>(j));
-      const bool two_bone = bones == 2 && scene.motion.solver == retarget::ChainSolver::Auto;
+      const bool two_bone = scene.motion.solver == retarget::ChainSolver::Auto &&
+                            retarget::solves_two_bone(retarget::make_chain_rig(skeleton, chain).view());
       g.chains[2 * d] = chain_first;
       g.chains[2 * d + 1] = static_cast<std::uint32_t>(bones);
       g.drive_info[d] = two_bone ? 0u : 1u;

@@ -31,14 +31,17 @@ CharacterRetarget make_character_retarget(const VectorCurve& curve, const Skelet
   input.target_effector = options.place_on_rest_effector ? rig.rest_positions.back() - chain_root
                                                          : ratio * curve.vertices.front().position;
   const Placement placement = make_placement(input);
-  const ReachLimits reach = chain_reach(rig.lengths);
+  const glm::vec3 pole = chain.pole.value_or(glm::vec3(0.0f, 0.0f, 1.0f));
+  const bool two_bone = options.solver == ChainSolver::Auto && solves_two_bone(rig.view());
+  const ReachLimits reach = two_bone ? two_bone_reach(rig.view(), pole) : chain_reach(rig.lengths);
   CharacterRetarget character{std::move(rig),
                               chain_root,
-                              chain.pole.value_or(glm::vec3(0.0f, 0.0f, 1.0f)),
+                              pole,
                               ratio,
                               placement,
                               make_character_mapping(curve.surface, curve.grid, placement),
                               reach,
+                              two_bone,
                               options};
   return character;
 }
@@ -60,11 +63,11 @@ RetargetStep retarget_step(const VectorCurve& curve, const CharacterRetarget& ch
 
   std::copy(rig.rest_positions.begin(), rig.rest_positions.end(), joints.begin());
   const IkChain chain = rig.view();
-  if (rig.lengths.size() == 2 && options.solver == ChainSolver::Auto) {
+  if (character.two_bone) {
     TwoBoneOptions two_bone;
     two_bone.pole = character.pole;
     two_bone.soften = options.soften;
-    step.ik = solve_two_bone(joints, rig.lengths, step.target, two_bone);
+    step.ik = solve_two_bone(chain, joints, step.target, two_bone);
   } else if (options.solver == ChainSolver::Ccd) {
     step.ik = solve_ccd(chain, step.target, options.ik, joints);
   } else {

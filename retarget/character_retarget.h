@@ -16,8 +16,9 @@
 // onto the effector at rest instead (the literal reading; poor for rests at full extension, like
 // arm2's, which push half of a curve out of reach). Every frame is solved from the rest pose, not from the previous frame, so a frame's
 // result depends on its time alone (random access, and the GPU needs no history). Two-bone chains
-// use the analytic solver with the chain's pole; longer chains use FABRIK (CCD on request) with
-// joint limits and a higher iteration cap than a warm-started solver would need.
+// whose limits it honours (none, or a hinge on the mid joint: retarget/ik_two_bone.h) use the
+// analytic solver with the chain's pole; other chains use FABRIK (CCD on request) with joint
+// limits and a higher iteration cap than a warm-started solver would need.
 #pragma once
 #include <span>
 
@@ -34,7 +35,8 @@
 
 namespace crowd::retarget {
 
-enum class ChainSolver { Auto, Fabrik, Ccd };  // Auto: analytic two-bone for 2 bones, else FABRIK
+// Auto: analytic two-bone where it honours the chain's limits (solves_two_bone), else FABRIK.
+enum class ChainSolver { Auto, Fabrik, Ccd };
 
 struct CharacterRetargetOptions {
   RatioMethod ratio = RatioMethod::TotalLength;
@@ -59,6 +61,7 @@ struct CharacterRetarget {
   Placement placement;
   GridMapping mapping;        // stored curve -> the character's chain-root frame
   ReachLimits reach;          // about the chain root, in the chain-root frame
+  bool two_bone = false;      // solved by the analytic two-bone solver (else FABRIK or CCD)
   CharacterRetargetOptions options;
 };
 

@@ -29,7 +29,9 @@ ChainRig model_rig(const StandardModel& model, glm::vec3& pole) {
 }  // namespace
 
 CurveRecorder::CurveRecorder(const StandardModel& model, glm::vec3 chain_root_world)
-    : root_(chain_root_world), rig_(model_rig(model, pole_)), reach_(chain_reach(rig_.lengths)) {
+    : root_(chain_root_world),
+      rig_(model_rig(model, pole_)),
+      reach_(solves_two_bone(rig_.view()) ? two_bone_reach(rig_.view(), pole_) : chain_reach(rig_.lengths)) {
   for (const glm::vec3& p : rig_.rest_positions) rest_local_.push_back(p - rig_.rest_positions.front());
   local_ = rest_local_;
   for (const glm::vec3& p : local_) joints_.push_back(root_ + p);
@@ -49,13 +51,13 @@ bool CurveRecorder::drive(glm::vec3 world_point) {
 
 void CurveRecorder::solve(glm::vec3 target) {
   // From the rest pose every time, so that a pose never depends on the mouse's history: the
-  // analytic two-bone solve (bending toward the chain's pole) for two bones, else FABRIK with
-  // the skeleton's limits.
+  // analytic two-bone solve (its elbow hinge, or bending toward the chain's pole) where it
+  // honours the model's limits, else FABRIK with them.
   local_ = rest_local_;
-  if (rig_.lengths.size() == 2) {
+  if (solves_two_bone(rig_.view())) {
     TwoBoneOptions options;
     options.pole = pole_;
-    solve_two_bone(local_, rig_.lengths, target, options);
+    solve_two_bone(rig_.view(), local_, target, options);
   } else {
     IkOptions options;
     options.tolerance = 1e-5f;

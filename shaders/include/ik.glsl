@@ -49,43 +49,132 @@ uint ik_classify(float error, float tolerance, float target_distance, bool limit
 
 // ---- Two-bone (retarget/ik_two_bone.h), soften 0 -------------------------------------------
 
-vec3 perpendicular_part(vec3 v, vec3 u) {
-  vec3 part = v - u * dot(u, v);
-  float len = length(part);
-  return len > 1e-6 * length(v) && len > kMinDirectionLength ? part / len : vec3(0.0);
+struct TwoBoneHinge {
+  vec3 reference;  // f(0)
+  vec3 side;       // f(π/2)
+  float min_angle;
+  float max_angle;
+};
+
+// The mid joint's hinge, or the virtual one that bends toward the pole.
+TwoBoneHinge two_bone_hinge(vec3 pole) {
+  vec3 r0 = chain_rest[0];
+  TwoBoneHinge hinge;
+  vec3 axis;
+  if (chain_limit[1].kind == CROWD_LIMIT_HINGE) {
+    axis = safe_normalize(chain_limit[1].axis, vec3(0.0, 1.0, 0.0));
+    vec3 r1 = chain_rest[1];
+    hinge.reference = safe_normalize(r1 - axis * dot(axis, r1), any_perpendicular(axis));
+    hinge.min_angle = chain_limit[1].min_angle;
+    hinge.max_angle = chain_limit[1].max_angle;
+  } else {
+    vec3 part = pole - r0 * dot(r0, pole);
+    float len = length(part);
+    vec3 toward_pole = len > 1e-6 * length(pole) && len > kMinDirectionLength ? part / len : any_perpendicular(r0);
+    axis = normalize(cross(toward_pole, r0));
+    hinge.reference = r0;
+    hinge.min_angle = 0.0;
+    hinge.max_angle = kPi;
+  }
+  hinge.side = cross(axis, hinge.reference);
+  return hinge;
+}
+
+const float kRangeSlack = 1e-6;
+
+bool into_hinge_range(TwoBoneHinge hinge, inout float angle) {
+  for (int turn = 0; turn < 3; ++turn) {
+    float candidate = turn == 0 ? angle : turn == 1 ? angle - 2.0 * kPi : angle + 2.0 * kPi;
+    if (candidate >= hinge.min_angle - kRangeSlack && candidate <= hinge.max_angle + kRangeSlack) {
+      angle = clamp(candidate, hinge.min_angle, hinge.max_angle);
+      return true;
+    }
+  }
+  return false;
+}
+
+// d(θ)² = base + k cos(θ − φ) (law: x base, y k, z φ; lengths: l1, l2, m = l2 ρ), evaluated as
+// retarget/ik_two_bone.cpp does, without the cancellation near a fold.
+float law_distance(vec3 law, vec3 lengths, float angle) {
+  float mc = lengths.z * cos(angle - law.z);
+  return sqrt(max((lengths.x + mc) * (lengths.x + mc) + (lengths.y - mc) * (lengths.y + mc), 0.0));
 }
 
 IkResultGpu solve_two_bone(vec3 target, vec3 pole) {
   vec3 root = chain_p[0];
-  float upper = max(chain_length[0], 0.0);
-  float lower = max(chain_length[1], 0.0);
-  float reach = upper + lower;
-  float min_reach = abs(upper - lower);
+  vec3 r0 = chain_rest[0];
+  float l1 = max(chain_length[0], 0.0);
+  float l2 = max(chain_length[1], 0.0);
+  TwoBoneHinge hinge = two_bone_hinge(pole);
+  float a = dot(r0, hinge.reference);
+  float b = dot(r0, hinge.side);
+  vec3 lengths = vec3(l1, l2, l2 * sqrt(a * a + b * b));
+  vec3 law = vec3(l1 * l1 + l2 * l2, 2.0 * l1 * lengths.z, atan2_safe(b, a));
+  float straightest = law.z, foldest = law.z + kPi;
+  bool has_straightest = into_hinge_range(hinge, straightest);
+  bool has_foldest = into_hinge_range(hinge, foldest);
+  float d_hi = has_straightest
+                   ? law_distance(law, lengths, straightest)
+                   : max(law_distance(law, lengths, hinge.min_angle), law_distance(law, lengths, hinge.max_angle));
+  float d_lo = has_foldest
+                   ? law_distance(law, lengths, foldest)
+                   : min(law_distance(law, lengths, hinge.min_angle), law_distance(law, lengths, hinge.max_angle));
+  d_hi = max(d_lo, d_hi);
+
   vec3 to_target = target - root;
   float distance = length(to_target);
-  vec3 pole_fallback = any_perpendicular(pole);
-  vec3 direction = safe_normalize(
-      to_target, safe_normalize(chain_p[2] - root, safe_normalize(chain_p[1] - root, pole_fallback)));
-  float solved = clamp(distance, min_reach, reach);
-  vec3 bend = perpendicular_part(pole, direction);
-  if (bend == vec3(0.0)) bend = perpendicular_part(chain_p[1] - root, direction);
-  if (bend == vec3(0.0)) bend = any_perpendicular(direction);
-  float along = 0.0;
-  if (solved >= reach)
-    along = upper;
-  else if (solved <= kMinDirectionLength)
-    along = 0.0;
-  else if (solved <= min_reach)
-    along = upper >= lower ? upper : -upper;
-  else
-    along = clamp((upper - lower) * (upper + lower) / (2.0 * solved) + 0.5 * solved, -upper, upper);
-  float off = sqrt(max((upper - along) * (upper + along), 0.0));
-  bool reachable = distance >= min_reach && distance <= reach;
-  chain_p[1] = root + direction * along + bend * off;
-  chain_p[2] = reachable && solved == distance ? target : root + direction * solved;
+  float solved = clamp(distance, d_lo, d_hi);
+
+  float angle;
+  if (!(law.y > 1e-30)) {
+    angle = clamp(0.0, hinge.min_angle, hinge.max_angle);
+  } else if (solved >= d_hi && has_straightest) {
+    angle = straightest;
+  } else if (solved <= d_lo && has_foldest) {
+    angle = foldest;
+  } else {
+    float middle = 0.5 * (hinge.min_angle + hinge.max_angle);
+    float phi = law.z;
+    if (phi - middle > kPi) phi -= 2.0 * kPi;
+    if (middle - phi > kPi) phi += 2.0 * kPi;
+    bool plus_first = hinge.max_angle - phi >= phi - hinge.min_angle;
+    float cosine = clamp((solved * solved - law.x) / law.y, -1.0, 1.0);
+    float opening = atan2_safe(sqrt(max(1.0 - cosine * cosine, 0.0)), cosine);
+    float first = plus_first ? law.z + opening : law.z - opening;
+    float second = plus_first ? law.z - opening : law.z + opening;
+    if (into_hinge_range(hinge, first)) {
+      angle = first;
+    } else if (into_hinge_range(hinge, second)) {
+      angle = second;
+    } else {
+      float to_min = abs(law_distance(law, lengths, hinge.min_angle) - solved);
+      float to_max = abs(law_distance(law, lengths, hinge.max_angle) - solved);
+      angle = to_max < to_min || (to_max == to_min && plus_first) ? hinge.max_angle : hinge.min_angle;
+    }
+  }
+  vec3 forearm = hinge.reference * cos(angle) + hinge.side * sin(angle);
+  vec3 effector = r0 * l1 + forearm * l2;
+  float reached = length(effector);
+
+  vec3 direction = safe_normalize(to_target, safe_normalize(effector, r0));
+  vec3 mirrored = effector - r0 * (2.0 * dot(r0, effector));
+  vec3 gap = mirrored - direction * reached;
+  vec3 normal = length(gap) > 1e-6 * max(reached, kMinDirectionLength)
+                    ? normalize(gap)
+                    : safe_normalize(r0 - direction * dot(r0, direction), any_perpendicular(direction));
+  vec3 upper = -r0 + normal * (2.0 * dot(normal, r0));
+  vec3 reflected = forearm - r0 * (2.0 * dot(r0, forearm));
+  vec3 turned_forearm = reflected - normal * (2.0 * dot(normal, reflected));
+
+  chain_p[1] = root + upper * l1;
+  bool hinge_reachable = distance >= d_lo && distance <= d_hi;
+  chain_p[2] = hinge_reachable && solved == distance ? target : chain_p[1] + turned_forearm * l2;
   IkResultGpu result;
   result.error = length(chain_p[2] - target);
-  result.status = !reachable ? CROWD_IK_OUT_OF_REACH : solved < distance ? CROWD_IK_LIMITED : CROWD_IK_REACHED;
+  bool length_reachable = distance >= abs(l1 - l2) && distance <= l1 + l2;
+  result.status = !length_reachable ? CROWD_IK_OUT_OF_REACH
+                  : !hinge_reachable || solved < distance ? CROWD_IK_LIMITED
+                                                          : CROWD_IK_REACHED;
   result.iterations = 0u;
   return result;
 }

@@ -20,7 +20,8 @@ TEST(CurveRecorder, ReachableTargetsMoveTheEffectorThereExactly) {
   const glm::vec3 root(4, 1.4f, -2);
   CurveRecorder recorder(arm2(), root);
   EXPECT_FLOAT_EQ(recorder.max_reach(), 0.55f);
-  EXPECT_NEAR(recorder.min_reach(), 0.05f, 1e-6f);
+  // arm2's elbow hinge stops at 170°: the least reach is the law of cosines there, not |l1 − l2|.
+  EXPECT_NEAR(recorder.min_reach(), std::sqrt(0.09f + 0.0625f + 0.15f * std::cos(170.0f * 3.14159265f / 180.0f)), 1e-6f);
   for (const glm::vec3 offset : {glm::vec3(0.3f, 0.2f, 0), glm::vec3(-0.1f, -0.4f, 0), glm::vec3(0.0f, 0.54f, 0)}) {
     ASSERT_TRUE(recorder.drive(root + offset));
     const auto& joints = recorder.joints();

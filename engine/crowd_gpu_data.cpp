@@ -244,7 +244,8 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
       drive.height_scale = r.mapping.height_scale();
       drive.target = pack_surface(r.mapping.target());
       drive.target_grid = pack_grid(r.mapping.target_grid());
-      drive.reach = glm::vec4(r.reach.min_reach, r.reach.max_reach, 0.0f, 0.0f);
+      drive.reach = glm::vec4(r.reach.min_reach, r.reach.max_reach, r.reach.max_angle, r.reach.min_angle);
+      drive.reach_axis = glm::vec4(r.reach.axis, 0.0f);
       data.drives.push_back(drive);
     }
     data.characters.push_back(g);

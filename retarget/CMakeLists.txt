@@ -1,8 +1,9 @@
 # The method itself, pure C++20: no Vulkan, GLFW or engine/ code may enter here (DESIGN.md §2).
 file(GLOB retarget_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 
+find_package(Threads REQUIRED)
 add_library(crowd_retarget STATIC ${retarget_sources})
 target_include_directories(crowd_retarget PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(crowd_retarget
-  PUBLIC crowd_glm nlohmann_json::nlohmann_json
+  PUBLIC crowd_glm nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE crowd_builtin_data crowd_warnings)

@@ -1,6 +1,7 @@
 #include "retarget/character_retarget.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
@@ -9,8 +10,44 @@
 #include "retarget/ik_fabrik.h"
 #include "retarget/ik_two_bone.h"
 #include "retarget/input_error.h"
+#include "retarget/limited_reach.h"
 
 namespace crowd::retarget {
+namespace {
+
+glm::vec3 chain_pole(const Chain& chain) { return chain.pole.value_or(glm::vec3(0.0f, 0.0f, 1.0f)); }
+
+bool uses_two_bone(const ChainRig& rig, const CharacterRetargetOptions& options) {
+  return options.solver == ChainSolver::Auto && solves_two_bone(rig.view());
+}
+
+ChainSolverKind solver_kind(const ChainRig& rig, const CharacterRetargetOptions& options) {
+  if (uses_two_bone(rig, options)) return ChainSolverKind::TwoBone;
+  return options.solver == ChainSolver::Ccd ? ChainSolverKind::Ccd : ChainSolverKind::Fabrik;
+}
+
+// The factor that makes `from` into `to` when every bone is scaled by one factor, or 0.
+float uniform_factor(std::span<const float> from, std::span<const float> to) {
+  if (from.size() != to.size()) return 0.0f;
+  double from_total = 0.0, to_total = 0.0;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    from_total += from[i];
+    to_total += to[i];
+  }
+  if (!(from_total > 0.0)) return 0.0f;
+  const double factor = to_total / from_total;
+  for (std::size_t i = 0; i < from.size(); ++i)
+    if (std::abs(to[i] - factor * from[i]) > 1e-5 * to_total) return 0.0f;
+  return static_cast<float>(factor);
+}
+
+}  // namespace
+
+ChainReachTemplate chain_reach_template(const Skeleton& skeleton, const Chain& chain,
+                                        const CharacterRetargetOptions& options) {
+  const ChainRig rig = make_chain_rig(skeleton, chain);
+  return {rig.lengths, solver_reach(rig, solver_kind(rig, options), chain_pole(chain), options.ik)};
+}
 
 CharacterRetarget make_character_retarget(const VectorCurve& curve, const Skeleton& skeleton, const Chain& chain,
                                           const Proportions& proportions, const CharacterRetargetOptions& options) {
@@ -31,9 +68,11 @@ CharacterRetarget make_character_retarget(const VectorCurve& curve, const Skelet
   input.target_effector = options.place_on_rest_effector ? rig.rest_positions.back() - chain_root
                                                          : ratio * curve.vertices.front().position;
   const Placement placement = make_placement(input);
-  const glm::vec3 pole = chain.pole.value_or(glm::vec3(0.0f, 0.0f, 1.0f));
-  const bool two_bone = options.solver == ChainSolver::Auto && solves_two_bone(rig.view());
-  const ReachLimits reach = two_bone ? two_bone_reach(rig.view(), pole) : chain_reach(rig.lengths);
+  const glm::vec3 pole = chain_pole(chain);
+  const bool two_bone = uses_two_bone(rig, options);
+  const float factor = options.reach_template ? uniform_factor(options.reach_template->lengths, rig.lengths) : 0.0f;
+  const ReachLimits reach = factor > 0.0f ? scaled_reach(options.reach_template->reach, factor)
+                                          : solver_reach(rig, solver_kind(rig, options), pole, options.ik);
   CharacterRetarget character{std::move(rig),
                               chain_root,
                               pole,
@@ -43,6 +82,7 @@ CharacterRetarget make_character_retarget(const VectorCurve& curve, const Skelet
                               reach,
                               two_bone,
                               options};
+  character.options.reach_template = nullptr;  // used up: the template belongs to the caller
   return character;
 }
 

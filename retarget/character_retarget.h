@@ -21,6 +21,7 @@
 // limits and a higher iteration cap than a warm-started solver would need.
 #pragma once
 #include <span>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
@@ -38,6 +39,14 @@ namespace crowd::retarget {
 // Auto: analytic two-bone where it honours the chain's limits (solves_two_bone), else FABRIK.
 enum class ChainSolver { Auto, Fabrik, Ccd };
 
+// A chain's reach (retarget/limited_reach.h) worked out once for its skeleton's own proportions,
+// for the many characters whose chain is a scaled copy of it: the reach of a scaled chain is the
+// scaled reach (exactly for the closed forms, to the estimate's margin for the others).
+struct ChainReachTemplate {
+  std::vector<float> lengths;  // the chain's bone lengths the reach was worked out for (m)
+  ReachLimits reach;           // in the chain-root frame
+};
+
 struct CharacterRetargetOptions {
   RatioMethod ratio = RatioMethod::TotalLength;
   PlaybackMode playback = PlaybackMode::Auto;
@@ -50,7 +59,14 @@ struct CharacterRetargetOptions {
   ChainSolver solver = ChainSolver::Auto;
   IkOptions ik{1e-4f, 64};
   float soften = 0.0f;       // two-bone softening (retarget/ik_two_bone.h)
+  // The chain's reach at its skeleton's proportions, scaled when the character's chain is a
+  // scaled copy; null, or a chain that is not one, works it out for this character.
+  const ChainReachTemplate* reach_template = nullptr;
 };
+
+// The reach template of `chain` at `skeleton`'s own proportions, for `options`' solver.
+ChainReachTemplate chain_reach_template(const Skeleton& skeleton, const Chain& chain,
+                                        const CharacterRetargetOptions& options);
 
 // Everything about one character that does not change from frame to frame. Built once.
 struct CharacterRetarget {

@@ -1,6 +1,11 @@
 #include "retarget/crowd_motion.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <stdexcept>
 
 #include "retarget/curve_mirror.h"
@@ -20,8 +25,55 @@ CrowdMotion::CrowdMotion(const Scene& scene) : scene_(&scene) {
       drives.push_back({index(kind.chain), false});
       if (!kind.mirror_chain.empty()) drives.push_back({index(kind.mirror_chain), true});
     }
+    reach_templates_.emplace_back(drives.size());
     drives_.push_back(std::move(drives));
   }
+  // Each kind's reach: an estimate of tens of milliseconds for a limited chain (retarget/
+  // limited_reach.h), so the kinds share the cores. Every result has its own slot: the same
+  // scene gives the same templates whatever the thread count.
+  struct Job {
+    std::size_t kind, drive;
+  };
+  std::vector<Job> jobs;
+  for (std::size_t k = 0; k < drives_.size(); ++k)
+    for (std::size_t d = 0; d < drives_[k].size(); ++d) jobs.push_back({k, d});
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto work = [&] {
+    for (std::size_t j = next++; j < jobs.size(); j = next++) {
+      try {
+        const KindSpec& kind = scene.characters.kinds[jobs[j].kind];
+        const Chain& chain = kind.skeleton.chains[static_cast<std::size_t>(drives_[jobs[j].kind][jobs[j].drive].chain)];
+        reach_templates_[jobs[j].kind][jobs[j].drive] = chain_reach_template(kind.skeleton, chain, drive_options(nullptr));
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  const std::size_t threads = std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), jobs.size());
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+// What every drive shares (the motion's ratio, playback, solver and its limits), and the
+// character's own phase and speed.
+CharacterRetargetOptions CrowdMotion::drive_options(const Character* character) const {
+  const MotionSpec& motion = scene_->motion;
+  CharacterRetargetOptions options;
+  options.ratio = motion.ratio;
+  options.playback = motion.playback;
+  options.solver = motion.solver;
+  options.ik = {motion.tolerance, motion.iterations};
+  if (character) {
+    options.time_offset = character->phase;
+    options.speed = character->speed;
+  }
+  return options;
 }
 
 CharacterRetarget CrowdMotion::make_drive(const Character& character, std::size_t d) const {
@@ -30,16 +82,10 @@ CharacterRetarget CrowdMotion::make_drive(const Character& character, std::size_
 
 CharacterRetarget CrowdMotion::make_drive(const Character& character, std::size_t d,
                                           const Proportions& proportions) const {
-  const MotionSpec& motion = scene_->motion;
   const KindSpec& kind = scene_->characters.kinds.at(static_cast<std::size_t>(character.kind));
   const DriveSpec& drive = drives(character.kind)[d];
-  CharacterRetargetOptions options;
-  options.ratio = motion.ratio;
-  options.playback = motion.playback;
-  options.time_offset = character.phase;
-  options.speed = character.speed;
-  options.solver = motion.solver;
-  options.ik = {motion.tolerance, motion.iterations};
+  CharacterRetargetOptions options = drive_options(&character);
+  options.reach_template = &reach_template(character.kind, d);
   return make_character_retarget(curve(drive.mirrored), kind.skeleton,
                                  kind.skeleton.chains[static_cast<std::size_t>(drive.chain)],
                                  proportions, options);

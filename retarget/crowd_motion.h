@@ -38,6 +38,10 @@ class CrowdMotion {
   const Scene& scene() const { return *scene_; }
   const VectorCurve& curve(bool mirrored) const { return mirrored ? mirrored_ : scene_->motion.curve; }
   std::span<const DriveSpec> drives(int kind) const { return drives_.at(static_cast<std::size_t>(kind)); }
+  // The reach of drive `d` of `kind` at the skeleton's own proportions (worked out once here).
+  const ChainReachTemplate& reach_template(int kind, std::size_t d) const {
+    return reach_templates_.at(static_cast<std::size_t>(kind)).at(d);
+  }
   bool enabled() const { return scene_->motion.enabled; }
 
   // The per-character retarget of drive `d` of `character` (built on demand: cheap, and keeps
@@ -50,6 +54,8 @@ class CrowdMotion {
   const Scene* scene_;
   VectorCurve mirrored_;
   std::vector<std::vector<DriveSpec>> drives_;  // per kind
+  std::vector<std::vector<ChainReachTemplate>> reach_templates_;  // per kind, per drive
+  CharacterRetargetOptions drive_options(const Character* character) const;
 };
 
 struct DrivePose {

@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "retarget/direction_math.h"
 #include "retarget/input_error.h"
 
 namespace crowd::retarget {
@@ -34,6 +35,48 @@ ReachLimits chain_reach(std::span<const float> bone_lengths, glm::vec3 root) {
   return limits;
 }
 
+namespace {
+
+// The angle between unit `direction` and the sector's axis, in double.
+double cone_angle(glm::dvec3 direction, const ReachLimits& limits) {
+  const glm::dvec3 axis(limits.axis);
+  return std::atan2(glm::length(glm::cross(direction, axis)), glm::dot(direction, axis));
+}
+
+bool has_band(const ReachLimits& limits) { return limits.max_angle < kAllDirections || limits.min_angle > 0.0f; }
+
+// The unit direction in the plane of the axis and `direction`, `angle` from the axis.
+glm::dvec3 at_angle(glm::dvec3 direction, const ReachLimits& limits, double angle) {
+  const glm::dvec3 axis(limits.axis);
+  glm::dvec3 side = direction - axis * glm::dot(axis, direction);
+  if (glm::length(side) < 1e-12) {
+    const glm::dvec3 fallback(limits.fallback_direction);
+    side = fallback - axis * glm::dot(axis, fallback);
+  }
+  if (glm::length(side) < 1e-12) side = glm::dvec3(any_perpendicular(limits.axis));
+  return axis * std::cos(angle) + glm::normalize(side) * std::sin(angle);
+}
+
+}  // namespace
+
+bool within_reach(glm::vec3 point, const ReachLimits& limits) {
+  const glm::dvec3 offset = glm::dvec3(point) - glm::dvec3(limits.root);
+  const double distance = glm::length(offset);
+  if (distance > limits.max_reach * (1.0 + kReachTolerance) || distance < limits.min_reach * (1.0 - kReachTolerance))
+    return false;
+  if (!has_band(limits)) return true;
+  const double angle = cone_angle(distance > 0.0 ? offset / distance : glm::dvec3(limits.fallback_direction), limits);
+  return angle <= static_cast<double>(limits.max_angle) + kConeTolerance &&
+         angle >= static_cast<double>(limits.min_angle) - kConeTolerance;
+}
+
+ReachLimits scaled_reach(const ReachLimits& limits, float factor) {
+  ReachLimits scaled = limits;
+  scaled.min_reach *= factor;
+  scaled.max_reach *= factor;
+  return scaled;
+}
+
 bool clamp_to_reach(glm::vec3& point, const ReachLimits& limits) {
   // Double so that the squared length of any finite float offset neither overflows nor
   // underflows to 0 for a point that is not at the root.
@@ -41,14 +84,27 @@ bool clamp_to_reach(glm::vec3& point, const ReachLimits& limits) {
   const double distance = glm::length(offset);
   const double max_reach = limits.max_reach;
   const double min_reach = limits.min_reach;
-  double bound;
-  if (distance > max_reach * (1.0 + kReachTolerance))
+  glm::dvec3 direction = distance > 0.0 ? offset / distance : glm::dvec3(limits.fallback_direction);
+  bool moved = false;
+  if (has_band(limits)) {
+    const double angle = cone_angle(direction, limits);
+    if (angle > static_cast<double>(limits.max_angle) + kConeTolerance) {
+      direction = at_angle(direction, limits, limits.max_angle);
+      moved = true;
+    } else if (angle < static_cast<double>(limits.min_angle) - kConeTolerance) {
+      direction = at_angle(direction, limits, limits.min_angle);
+      moved = true;
+    }
+  }
+  double bound = distance;
+  if (distance > max_reach * (1.0 + kReachTolerance)) {
     bound = max_reach;
-  else if (distance < min_reach * (1.0 - kReachTolerance))
+    moved = true;
+  } else if (distance < min_reach * (1.0 - kReachTolerance)) {
     bound = min_reach;
-  else
-    return false;
-  const glm::dvec3 direction = distance > 0.0 ? offset / distance : glm::dvec3(limits.fallback_direction);
+    moved = true;
+  }
+  if (!moved) return false;
   point = glm::vec3(glm::dvec3(limits.root) + bound * direction);
   return true;
 }

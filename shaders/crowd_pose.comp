@@ -143,7 +143,7 @@ void main() {
       if (mirrored != 0u) sample_point.x = -sample_point.x;
       vec3 local_target = map_point(source_surface(mirrored), motion.source_grid[mirrored], target_surface(drive),
                                     drive.target_grid, drive.height_scale, sample_point);
-      bool clamped = clamp_to_reach(local_target, drive.reach.x, drive.reach.y);
+      bool clamped = clamp_to_reach(local_target, drive.reach, drive.reach_axis.xyz);
       vec3 target = drive.chain_root + local_target;
 
       IkResultGpu ik;

@@ -145,19 +145,41 @@ vec3 map_point(Surface source, vec4 source_grid, Surface target, vec4 target_gri
   return target.center + target.radius * direction + height * direction;
 }
 
-// clamp_to_reach (retarget/reach.h) about the origin of the chain-root frame.
-bool clamp_to_reach(inout vec3 p, float min_reach, float max_reach) {
+// The unit direction in the plane of the axis and `direction`, `angle` from the axis
+// (retarget/reach.cpp; the fallback direction is straight down).
+vec3 at_reach_angle(vec3 direction, vec3 axis, float angle) {
+  vec3 side = direction - axis * dot(axis, direction);
+  if (length(side) < 1e-12) side = vec3(0.0, -1.0, 0.0) - axis * dot(axis, vec3(0.0, -1.0, 0.0));
+  if (length(side) < 1e-12) side = any_perpendicular(axis);
+  return axis * cos(angle) + normalize(side) * sin(angle);
+}
+
+// clamp_to_reach (retarget/reach.h) about the origin of the chain-root frame: reach x min, y max
+// distance, z the largest and w the least angle from unit `axis`.
+bool clamp_to_reach(inout vec3 p, vec4 reach, vec3 axis) {
   float distance = length(p);
-  float bound;
-  if (distance > max_reach * (1.0 + 1e-6))
-    bound = max_reach;
-  else if (distance < min_reach * (1.0 - 1e-6))
-    bound = min_reach;
-  else
-    return false;
   vec3 direction = distance > 0.0 ? p / distance : vec3(0.0, -1.0, 0.0);
-  p = bound * direction;
-  return true;
+  bool moved = false;
+  if (reach.z < 3.14159265 || reach.w > 0.0) {
+    float angle = angle_between(direction, axis);
+    if (angle > reach.z + 1e-6) {
+      direction = at_reach_angle(direction, axis, reach.z);
+      moved = true;
+    } else if (angle < reach.w - 1e-6) {
+      direction = at_reach_angle(direction, axis, reach.w);
+      moved = true;
+    }
+  }
+  float bound = distance;
+  if (distance > reach.y * (1.0 + 1e-6)) {
+    bound = reach.y;
+    moved = true;
+  } else if (distance < reach.x * (1.0 - 1e-6)) {
+    bound = reach.x;
+    moved = true;
+  }
+  if (moved) p = bound * direction;
+  return moved;
 }
 
 #endif

@@ -136,7 +136,10 @@ struct DriveGpu {
   float height_scale;              // the bone-length ratio
   CROWD_ALIGN16 SurfaceGpu target; // the character's motion surface
   CROWD_ALIGN16 vec4 target_grid;  // xy (u0, v0), zw cell size
-  CROWD_ALIGN16 vec4 reach;        // x min, y max reach (m), zw unused
+  CROWD_ALIGN16 vec4 reach;        // x min, y max reach (m), z the sector's largest and w its least
+                                   // angle from its axis (rad; π and 0: all directions;
+                                   // retarget/reach.h)
+  CROWD_ALIGN16 vec4 reach_axis;   // xyz the sector's unit axis (chain-root frame), w unused
 };
 
 // What the compute pass reports per drive: for stats, dumps and the parity tests.

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -141,6 +142,66 @@ TEST(ReachTest, HugeAndTinyOffsetsStayFinite) {
   glm::vec3 near_root(1e-40f, 0.0f, 0.0f);
   EXPECT_TRUE(clamp_to_reach(near_root, limits));
   expect_near(near_root, {0.05f, 0.0f, 0.0f}, 1e-7f);
+}
+
+// A band between 30° and 70° from +Y, 0.2 to 0.5 m from the root.
+ReachLimits band() {
+  ReachLimits limits;
+  limits.min_reach = 0.2f;
+  limits.max_reach = 0.5f;
+  limits.axis = glm::vec3(0, 1, 0);
+  limits.min_angle = 30.0f * 3.14159265f / 180.0f;
+  limits.max_angle = 70.0f * 3.14159265f / 180.0f;
+  return limits;
+}
+
+glm::vec3 at_polar(float degrees, float distance, float azimuth = 0.0f) {
+  const float polar = degrees * 3.14159265f / 180.0f;
+  return distance * glm::vec3(std::sin(polar) * std::cos(azimuth), std::cos(polar), std::sin(polar) * std::sin(azimuth));
+}
+
+TEST(ReachTest, ABandKeepsDirectionsBetweenItsAnglesAndTurnsOthersOntoItsNearerEdge) {
+  const ReachLimits limits = band();
+  for (const float azimuth : {0.0f, 1.3f, -2.5f}) {
+    // Inside, and just inside the edges: untouched.
+    for (const float degrees : {30.0f + 1e-3f, 50.0f, 70.0f - 1e-3f}) {
+      glm::vec3 p = at_polar(degrees, 0.3f, azimuth);
+      EXPECT_TRUE(within_reach(p, limits));
+      EXPECT_FALSE(clamp_to_reach(p, limits));
+    }
+    // Nearer the axis than 30°: turned out to 30°, same azimuth and distance; beyond 70°: in to 70°.
+    for (const auto& [from, to] : {std::pair{10.0f, 30.0f}, std::pair{29.9f, 30.0f}, std::pair{85.0f, 70.0f},
+                                   std::pair{170.0f, 70.0f}}) {
+      glm::vec3 p = at_polar(from, 0.3f, azimuth);
+      EXPECT_FALSE(within_reach(p, limits)) << from;
+      EXPECT_TRUE(clamp_to_reach(p, limits)) << from;
+      expect_near(p, at_polar(to, 0.3f, azimuth), 1e-6f);
+      EXPECT_TRUE(within_reach(p, limits));
+      EXPECT_FALSE(clamp_to_reach(p, limits)) << "idempotent";
+    }
+  }
+  // The distance and the angle together: onto the band's corner.
+  glm::vec3 p = at_polar(5.0f, 2.0f, 0.7f);
+  EXPECT_TRUE(clamp_to_reach(p, limits));
+  expect_near(p, at_polar(30.0f, 0.5f, 0.7f), 1e-6f);
+  // On the axis line the azimuth is the fallback direction's (straight down: x = 0).
+  glm::vec3 up(0.0f, 0.3f, 0.0f);
+  ReachLimits sideways = limits;
+  sideways.fallback_direction = glm::vec3(0.6f, -0.8f, 0.0f);
+  EXPECT_TRUE(clamp_to_reach(up, sideways));
+  expect_near(up, at_polar(30.0f, 0.3f, 0.0f), 1e-6f);
+}
+
+TEST(ReachTest, ScaledReachScalesDistancesAndKeepsDirections) {
+  const ReachLimits scaled = scaled_reach(band(), 2.5f);
+  EXPECT_FLOAT_EQ(scaled.min_reach, 0.5f);
+  EXPECT_FLOAT_EQ(scaled.max_reach, 1.25f);
+  EXPECT_EQ(scaled.min_angle, band().min_angle);
+  EXPECT_EQ(scaled.max_angle, band().max_angle);
+  EXPECT_EQ(scaled.axis, band().axis);
+  for (const float degrees : {0.0f, 45.0f, 100.0f})
+    for (const float distance : {0.1f, 0.3f, 0.7f})
+      EXPECT_EQ(within_reach(at_polar(degrees, distance), band()), within_reach(2.5f * at_polar(degrees, distance), scaled));
 }
 
 }  // namespace

@@ -75,7 +75,8 @@ TEST(SharedLayout, CharacterGpu) {
 
 TEST(SharedLayout, DriveGpu) {
   expect_layout("DriveGpu", sizeof(crowd::gpu::DriveGpu),
-                {CROWD_MEMBER(DriveGpu, chain_root), CROWD_MEMBER(DriveGpu, height_scale), CROWD_MEMBER(DriveGpu, target), CROWD_MEMBER(DriveGpu, target_grid), CROWD_MEMBER(DriveGpu, reach)});
+                {CROWD_MEMBER(DriveGpu, chain_root), CROWD_MEMBER(DriveGpu, height_scale), CROWD_MEMBER(DriveGpu, target), CROWD_MEMBER(DriveGpu, target_grid), CROWD_MEMBER(DriveGpu, reach),
+                 CROWD_MEMBER(DriveGpu, reach_axis)});
 }
 
 TEST(SharedLayout, DriveResultGpu) {

@@ -11,6 +11,7 @@
 #include "retarget/ik_two_bone.h"
 #include "retarget/input_error.h"
 #include "retarget/limited_reach.h"
+#include "retarget/reach_drop.h"
 
 namespace crowd::retarget {
 namespace {
@@ -41,48 +42,96 @@ float uniform_factor(std::span<const float> from, std::span<const float> to) {
   return static_cast<float>(factor);
 }
 
-}  // namespace
-
-ChainReachTemplate chain_reach_template(const Skeleton& skeleton, const Chain& chain,
-                                        const CharacterRetargetOptions& options) {
-  const ChainRig rig = make_chain_rig(skeleton, chain);
-  return {rig.lengths, solver_reach(rig, solver_kind(rig, options), chain_pole(chain), options.ik)};
+// Whether the target grows with the chain, so that one fit serves every scaled copy of it.
+bool scales_with_chain(const TargetSpec& target) {
+  return target.kind == TargetKind::Scaled ||
+         (target.kind == TargetKind::Sphere && target.sphere.about_chain_root && !(target.sphere.radius > 0.0f));
 }
 
-CharacterRetarget make_character_retarget(const VectorCurve& curve, const Skeleton& skeleton, const Chain& chain,
-                                          const Proportions& proportions, const CharacterRetargetOptions& options) {
+// Everything before the per-frame step that depends on the character's proportions.
+struct Setup {
+  ChainRig rig;
+  glm::vec3 chain_root{0.0f};
+  float ratio = 1.0f;
+  Placement placement;
+  bool two_bone = false;
+  ReachLimits reach;
+};
+
+Setup setup(const VectorCurve& curve, const Skeleton& skeleton, const Chain& chain, const Proportions& proportions,
+            const CharacterRetargetOptions& options, float template_factor) {
   if (curve.model.bone_lengths.empty())
     throw InputError("the stored curve has no standard model bone lengths (model.bone_lengths) to scale by");
   if (curve.vertices.empty()) throw InputError("the stored curve has no vertices");
-  ChainRig rig = make_chain_rig(skeleton, chain, proportions);
-  const glm::vec3 chain_root = rig.rest_positions.front();
-  const float ratio = bone_length_ratio(rig.lengths, curve.model.bone_lengths, options.ratio);
-
+  Setup s{make_chain_rig(skeleton, chain, proportions)};
+  s.chain_root = s.rig.rest_positions.front();
+  s.ratio = bone_length_ratio(s.rig.lengths, curve.model.bone_lengths, options.ratio);
   // Step 5: the curve's start goes onto the character's effector: by default in the pose the
   // curve starts from (the standard model's effector was at the start, so the scaled character's
   // is at ratio × start), or at rest (see the header).
   PlacementInput input;
-  input.ratio = ratio;
+  input.ratio = s.ratio;
   input.curve_start = curve.vertices.front().position;
   input.target_root = glm::vec3(0.0f);
-  input.target_effector = options.place_on_rest_effector ? rig.rest_positions.back() - chain_root
-                                                         : ratio * curve.vertices.front().position;
-  const Placement placement = make_placement(input);
-  const glm::vec3 pole = chain_pole(chain);
-  const bool two_bone = uses_two_bone(rig, options);
-  const float factor = options.reach_template ? uniform_factor(options.reach_template->lengths, rig.lengths) : 0.0f;
-  const ReachLimits reach = factor > 0.0f ? scaled_reach(options.reach_template->reach, factor)
-                                          : solver_reach(rig, solver_kind(rig, options), pole, options.ik);
-  CharacterRetarget character{std::move(rig),
-                              chain_root,
-                              pole,
-                              ratio,
-                              placement,
-                              make_character_mapping(curve.surface, curve.grid, placement),
-                              reach,
-                              two_bone,
-                              options};
-  character.options.reach_template = nullptr;  // used up: the template belongs to the caller
+  input.target_effector = options.target.placement == StartPlacement::RestEffector
+                              ? s.rig.rest_positions.back() - s.chain_root
+                              : s.ratio * curve.vertices.front().position;
+  s.placement = make_placement(input);
+  s.two_bone = uses_two_bone(s.rig, options);
+  s.reach = template_factor > 0.0f
+                ? scaled_reach(options.drive_template->reach, template_factor)
+                : solver_reach(s.rig, solver_kind(s.rig, options), chain_pole(chain), options.ik);
+  return s;
+}
+
+TargetContext target_context(const VectorCurve& curve, const Setup& s, const CharacterRetargetOptions& options) {
+  TargetContext context;
+  context.curve = &curve;
+  context.placement = s.placement;
+  context.chain_root = s.chain_root;
+  context.max_reach = s.reach.max_reach;
+  context.character = options.character;
+  context.mirrored = options.mirrored;
+  return context;
+}
+
+}  // namespace
+
+DriveTemplate make_drive_template(const VectorCurve& curve, const Skeleton& skeleton, const Chain& chain,
+                                  const CharacterRetargetOptions& options) {
+  CharacterRetargetOptions own = options;
+  own.drive_template = nullptr;
+  const Setup s = setup(curve, skeleton, chain, Proportions{}, own, 0.0f);
+  DriveTemplate result{s.rig.lengths, s.reach, std::nullopt, FitReport{}};
+  if (options.target.reach == ReachMode::Fit && scales_with_chain(options.target)) {
+    FitTransform transform;
+    (void)fit_to_reach(make_target_mapping(options.target, target_context(curve, s, own)), fit_samples(curve), s.reach,
+                       options.target.fit_margin, transform, result.fit_report);
+    result.fit = transform;
+  }
+  return result;
+}
+
+CharacterRetarget make_character_retarget(const VectorCurve& curve, const Skeleton& skeleton, const Chain& chain,
+                                          const Proportions& proportions, const CharacterRetargetOptions& options) {
+  const DriveTemplate* shared = options.drive_template;
+  const float factor =
+      shared ? uniform_factor(shared->lengths, skeleton.chain_bone_lengths(chain, proportions)) : 0.0f;
+  Setup s = setup(curve, skeleton, chain, proportions, options, factor);
+  GridMapping mapping = make_target_mapping(options.target, target_context(curve, s, options));
+  FitReport fit;
+  if (options.target.reach == ReachMode::Fit) {
+    if (factor > 0.0f && shared->fit) {
+      mapping = apply_fit(mapping, *shared->fit, factor);
+      fit = shared->fit_report;
+    } else {
+      FitTransform transform;
+      mapping = fit_to_reach(mapping, fit_samples(curve), s.reach, options.target.fit_margin, transform, fit);
+    }
+  }
+  CharacterRetarget character{std::move(s.rig), s.chain_root, chain_pole(chain), s.ratio, s.placement,
+                              std::move(mapping), s.reach,    s.two_bone,        fit,     options};
+  character.options.drive_template = nullptr;  // used up: the template belongs to the caller
   return character;
 }
 
@@ -95,10 +144,21 @@ RetargetStep retarget_step(const VectorCurve& curve, const CharacterRetarget& ch
     throw std::invalid_argument("retarget_step: joints must hold the chain's bones + 1 positions");
 
   RetargetStep step;
-  const glm::vec3 sample = sample_vector_curve(curve, time * options.speed + options.time_offset, options.playback);
-  glm::vec3 local_target = map_point(character.mapping, sample);  // steps 4–7, chain-root frame
-  step.mapped_target = character.chain_root + local_target;
-  step.clamped = clamp_to_reach(local_target, character.reach);  // IV.B: only reachable targets
+  const float curve_time = time * options.speed + options.time_offset;
+  const MappedPoint mapped =
+      map_point_traced(character.mapping, sample_vector_curve(curve, curve_time, options.playback));  // steps 4–7
+  step.mapped_target = character.chain_root + mapped.position;
+  step.mapping_case = mapped.mapping_case;
+  glm::vec3 local_target = mapped.position;
+  // IV.B: only reachable targets are effective.
+  if (options.target.reach == ReachMode::Drop) {
+    const DropResult held = drop_unreachable(curve, character.mapping, character.reach, curve_time, options.playback);
+    local_target = held.target;
+    step.reach = held.dropped ? ReachOutcome::Dropped : held.clamped ? ReachOutcome::Clamped : ReachOutcome::Inside;
+  } else if (clamp_to_reach(local_target, character.reach)) {
+    step.reach = ReachOutcome::Clamped;
+  }
+  step.clamped = step.reach == ReachOutcome::Clamped;
   step.target = character.chain_root + local_target;
 
   std::copy(rig.rest_positions.begin(), rig.rest_positions.end(), joints.begin());

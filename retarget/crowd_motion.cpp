@@ -25,7 +25,7 @@ CrowdMotion::CrowdMotion(const Scene& scene) : scene_(&scene) {
       drives.push_back({index(kind.chain), false});
       if (!kind.mirror_chain.empty()) drives.push_back({index(kind.mirror_chain), true});
     }
-    reach_templates_.emplace_back(drives.size());
+    drive_templates_.emplace_back(drives.size());
     drives_.push_back(std::move(drives));
   }
   // Each kind's reach: an estimate of tens of milliseconds for a limited chain (retarget/
@@ -44,8 +44,11 @@ CrowdMotion::CrowdMotion(const Scene& scene) : scene_(&scene) {
     for (std::size_t j = next++; j < jobs.size(); j = next++) {
       try {
         const KindSpec& kind = scene.characters.kinds[jobs[j].kind];
-        const Chain& chain = kind.skeleton.chains[static_cast<std::size_t>(drives_[jobs[j].kind][jobs[j].drive].chain)];
-        reach_templates_[jobs[j].kind][jobs[j].drive] = chain_reach_template(kind.skeleton, chain, drive_options(nullptr));
+        const DriveSpec& drive = drives_[jobs[j].kind][jobs[j].drive];
+        const Chain& chain = kind.skeleton.chains[static_cast<std::size_t>(drive.chain)];
+        drive_templates_[jobs[j].kind][jobs[j].drive] =
+            make_drive_template(curve(drive.mirrored), kind.skeleton, chain,
+                                drive_options(static_cast<int>(jobs[j].kind), jobs[j].drive, nullptr));
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
@@ -60,18 +63,21 @@ CrowdMotion::CrowdMotion(const Scene& scene) : scene_(&scene) {
   if (failure) std::rethrow_exception(failure);
 }
 
-// What every drive shares (the motion's ratio, playback, solver and its limits), and the
-// character's own phase and speed.
-CharacterRetargetOptions CrowdMotion::drive_options(const Character* character) const {
+// What every drive of a kind shares (the motion's ratio, playback, solver and its limits, the
+// kind's target), and the character's own phase, speed and place.
+CharacterRetargetOptions CrowdMotion::drive_options(int kind, std::size_t d, const Character* character) const {
   const MotionSpec& motion = scene_->motion;
   CharacterRetargetOptions options;
   options.ratio = motion.ratio;
   options.playback = motion.playback;
   options.solver = motion.solver;
   options.ik = {motion.tolerance, motion.iterations};
+  options.target = scene_->characters.kinds.at(static_cast<std::size_t>(kind)).target;
+  options.mirrored = drives(kind)[d].mirrored;
   if (character) {
     options.time_offset = character->phase;
     options.speed = character->speed;
+    options.character = {character->position, character->yaw};
   }
   return options;
 }
@@ -84,8 +90,8 @@ CharacterRetarget CrowdMotion::make_drive(const Character& character, std::size_
                                           const Proportions& proportions) const {
   const KindSpec& kind = scene_->characters.kinds.at(static_cast<std::size_t>(character.kind));
   const DriveSpec& drive = drives(character.kind)[d];
-  CharacterRetargetOptions options = drive_options(&character);
-  options.reach_template = &reach_template(character.kind, d);
+  CharacterRetargetOptions options = drive_options(character.kind, d, &character);
+  options.drive_template = &drive_template(character.kind, d);
   return make_character_retarget(curve(drive.mirrored), kind.skeleton,
                                  kind.skeleton.chains[static_cast<std::size_t>(drive.chain)],
                                  proportions, options);
@@ -147,6 +153,8 @@ void pose_character(const CrowdMotion& motion, const Character& character, std::
     }
     drives[d].target_world = to_world(step.target);
     drives[d].clamped = step.clamped;
+    drives[d].reach = step.reach;
+    drives[d].mapping_case = step.mapping_case;
     drives[d].ik = step.ik;
   }
   // Parents precede children.

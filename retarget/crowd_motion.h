@@ -38,9 +38,9 @@ class CrowdMotion {
   const Scene& scene() const { return *scene_; }
   const VectorCurve& curve(bool mirrored) const { return mirrored ? mirrored_ : scene_->motion.curve; }
   std::span<const DriveSpec> drives(int kind) const { return drives_.at(static_cast<std::size_t>(kind)); }
-  // The reach of drive `d` of `kind` at the skeleton's own proportions (worked out once here).
-  const ChainReachTemplate& reach_template(int kind, std::size_t d) const {
-    return reach_templates_.at(static_cast<std::size_t>(kind)).at(d);
+  // Drive `d` of `kind` at the skeleton's own proportions: its reach and fit (worked out once here).
+  const DriveTemplate& drive_template(int kind, std::size_t d) const {
+    return drive_templates_.at(static_cast<std::size_t>(kind)).at(d);
   }
   bool enabled() const { return scene_->motion.enabled; }
 
@@ -54,13 +54,15 @@ class CrowdMotion {
   const Scene* scene_;
   VectorCurve mirrored_;
   std::vector<std::vector<DriveSpec>> drives_;  // per kind
-  std::vector<std::vector<ChainReachTemplate>> reach_templates_;  // per kind, per drive
-  CharacterRetargetOptions drive_options(const Character* character) const;
+  std::vector<std::vector<DriveTemplate>> drive_templates_;  // per kind, per drive
+  CharacterRetargetOptions drive_options(int kind, std::size_t d, const Character* character) const;
 };
 
 struct DrivePose {
-  glm::vec3 target_world{0.0f};  // after the reach clamp: what the chain was solved for
-  bool clamped = false;
+  glm::vec3 target_world{0.0f};  // after the reach is applied: what the chain was solved for
+  bool clamped = false;          // reach == Clamped
+  ReachOutcome reach = ReachOutcome::Inside;
+  MappingCase mapping_case = MappingCase::Cell;
   IkResult ik;
 };
 

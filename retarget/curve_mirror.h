@@ -16,4 +16,8 @@ inline glm::vec3 mirror_x(glm::vec3 p) { return {-p.x, p.y, p.z}; }
 
 VectorCurve mirror_vector_curve(const VectorCurve& curve);
 
+// A surface and a grid mirrored the same way (a mirror chain's target patch).
+MotionSurface mirror_surface(const MotionSurface& surface);
+SourceGrid mirror_grid(const SourceGrid& grid);
+
 }  // namespace crowd::retarget

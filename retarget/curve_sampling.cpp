@@ -7,10 +7,7 @@
 
 namespace crowd::retarget {
 
-namespace {
-
-// Position at `local` seconds after the first vertex, 0 <= local <= length.
-glm::vec3 at_local_time(const VectorCurve& curve, float local) {
+glm::vec3 curve_at_local_time(const VectorCurve& curve, float local) {
   const auto& v = curve.vertices;
   const float t = v.front().time + local;
   if (curve.closed && t >= v.back().time) {
@@ -31,8 +28,6 @@ glm::vec3 at_local_time(const VectorCurve& curve, float local) {
   return a.position + (b.position - a.position) * f;
 }
 
-}  // namespace
-
 float playback_length(const VectorCurve& curve) {
   if (curve.vertices.empty()) return 0.0f;
   return curve.closed ? curve.period : curve.vertices.back().time - curve.vertices.front().time;
@@ -43,30 +38,37 @@ PlaybackMode resolved_playback(const VectorCurve& curve, PlaybackMode mode) {
   return curve.closed ? PlaybackMode::Loop : PlaybackMode::PingPong;
 }
 
-glm::vec3 sample_vector_curve(const VectorCurve& curve, float time, PlaybackMode mode) {
-  if (curve.vertices.empty()) return glm::vec3(0.0f);
+PlayedTime played_time(const VectorCurve& curve, float time, PlaybackMode mode) {
   const float length = playback_length(curve);
-  if (curve.vertices.size() == 1 || !(length > 0.0f) || !std::isfinite(time)) return curve.vertices.front().position;
-  mode = resolved_playback(curve, mode);
-  float local = 0.0f;
-  switch (mode) {
+  PlayedTime played;
+  if (curve.vertices.size() <= 1 || !(length > 0.0f) || !std::isfinite(time)) return played;
+  switch (resolved_playback(curve, mode)) {
     case PlaybackMode::Auto:  // resolved above
       [[fallthrough]];
     case PlaybackMode::Loop:
-      local = std::fmod(time, length);
-      if (local < 0.0f) local += length;
+      played.local = std::fmod(time, length);
+      if (played.local < 0.0f) played.local += length;
       break;
     case PlaybackMode::PingPong: {
       float phase = std::fmod(time, 2.0f * length);
       if (phase < 0.0f) phase += 2.0f * length;
-      local = phase <= length ? phase : 2.0f * length - phase;
+      played.local = phase <= length ? phase : 2.0f * length - phase;
+      played.direction = phase <= length ? 1 : -1;
       break;
     }
     case PlaybackMode::Clamp:
-      local = std::clamp(time, 0.0f, length);
+      played.local = std::clamp(time, 0.0f, length);
       break;
   }
-  return at_local_time(curve, std::clamp(local, 0.0f, length));
+  played.local = std::clamp(played.local, 0.0f, length);
+  return played;
+}
+
+glm::vec3 sample_vector_curve(const VectorCurve& curve, float time, PlaybackMode mode) {
+  if (curve.vertices.empty()) return glm::vec3(0.0f);
+  const float length = playback_length(curve);
+  if (curve.vertices.size() == 1 || !(length > 0.0f) || !std::isfinite(time)) return curve.vertices.front().position;
+  return curve_at_local_time(curve, played_time(curve, time, mode).local);
 }
 
 std::string to_string(PlaybackMode mode) {

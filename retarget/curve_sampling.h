@@ -28,6 +28,19 @@ enum class PlaybackMode {
 // times count back from the start by the same rule). A curve with one vertex returns it.
 glm::vec3 sample_vector_curve(const VectorCurve& curve, float time, PlaybackMode mode = PlaybackMode::Auto);
 
+// Where playback is at `time`: `local` seconds after the first vertex, in [0, playback_length],
+// moving forward (+1) or, in a ping-pong's way back, backward (−1).
+struct PlayedTime {
+  float local = 0.0f;
+  int direction = 1;
+};
+PlayedTime played_time(const VectorCurve& curve, float time, PlaybackMode mode = PlaybackMode::Auto);
+
+// The position `local` seconds after the first vertex, 0 <= local <= playback_length (a closed
+// curve's wrap segment included). sample_vector_curve(curve, t, mode) is
+// curve_at_local_time(curve, played_time(curve, t, mode).local).
+glm::vec3 curve_at_local_time(const VectorCurve& curve, float local);
+
 // `mode` with Auto resolved: Loop for a closed curve, PingPong for an open one.
 PlaybackMode resolved_playback(const VectorCurve& curve, PlaybackMode mode);
 

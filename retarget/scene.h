@@ -44,6 +44,8 @@ struct KindSpec {
   std::string chain;         // the chain the curve drives
   std::string mirror_chain;  // optionally, the chain it drives mirrored across the character's
                              // YZ plane (x → −x): the other arm; empty: none
+  TargetSpec target;         // the target surface the curve is mapped onto, its cells, the
+                             // reach mode, step 5 (retarget/target_surface.h)
 };
 
 // A per-limb proportion: every bone of the named chains (not the chain root's own offset) is

@@ -123,7 +123,7 @@ TEST(CharacterRetarget, PlacingOnTheRestEffectorStartsTheCurveThere) {
   curve.model = {"arm2", "arm", {0.30f, 0.25f}};
   const Skeleton skeleton = builtin_skeleton("arm2").value();
   CharacterRetargetOptions options;
-  options.place_on_rest_effector = true;
+  options.target.placement = StartPlacement::RestEffector;
   const auto character =
       make_character_retarget(curve, skeleton, *skeleton.find_chain("arm"), uniform_proportions(skeleton, 0.5f), options);
   EXPECT_GT(glm::length(character.placement.offset), 0.1f) << "a real offset, exercised end to end";

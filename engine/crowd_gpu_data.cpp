@@ -184,6 +184,15 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
       g.drive_info[d] = two_bone ? 0u : 1u;
       g.drive_info[2 + d] = drives[static_cast<std::size_t>(d)].mirrored ? 1u : 0u;
       g.pole[d] = glm::vec4(chain.pole.value_or(glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f);
+      if (scene.motion.enabled) {
+        // The curve meshed with this kind's target cells (retarget/target_surface.h).
+        const retarget::SourceGrid grid =
+            retarget::source_grid_for(kind.target, motion.curve(drives[static_cast<std::size_t>(d)].mirrored).grid);
+        g.source_grid[d] = pack_grid(grid);
+        g.grid_cells[2 * d] = static_cast<std::uint32_t>(grid.columns);
+        g.grid_cells[2 * d + 1] = static_cast<std::uint32_t>(grid.rows);
+        g.reach_mode[d] = kind.target.reach == retarget::ReachMode::Drop ? 1u : 0u;
+      }
     }
     // Does any joint hang off a driven chain's joint without being the chain's next joint? Then
     // the compute pass must carry the solved rotations down to it (a hand's fingers).
@@ -207,11 +216,9 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
     gpu::MotionUniforms& m = data.motion;
     m.source[0] = pack_surface(curve.surface);
     m.source[1] = pack_surface(motion.curve(true).surface);
-    m.source_grid[0] = pack_grid(curve.grid);
-    m.source_grid[1] = pack_grid(motion.curve(true).grid);
     const retarget::PlaybackMode mode = retarget::resolved_playback(curve, scene.motion.playback);
     const std::uint32_t playback = mode == retarget::PlaybackMode::Loop ? 1u : mode == retarget::PlaybackMode::PingPong ? 2u : 3u;
-    m.grid_cells = glm::uvec4(curve.grid.columns, curve.grid.rows, curve.vertices.size(), playback);
+    m.curve_info = glm::uvec4(curve.vertices.size(), playback, 0u, 0u);
     m.timing = glm::vec4(curve.vertices.front().time, retarget::playback_length(curve), curve.closed ? 1.0f : 0.0f,
                          curve.period);
     m.ik = glm::vec4(scene.motion.tolerance, static_cast<float>(scene.motion.iterations), 0.0f, 0.0f);
@@ -219,6 +226,8 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
 
   // Per character.
   data.characters.reserve(characters.size());
+  const bool fits = std::any_of(spec.kinds.begin(), spec.kinds.end(),
+                                [](const retarget::KindSpec& kind) { return kind.target.reach == retarget::ReachMode::Fit; });
   for (const auto& character : characters) {
     const auto& kind = spec.kinds[static_cast<std::size_t>(character.kind)];
     const auto drives = motion.drives(character.kind);
@@ -247,6 +256,7 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
       drive.reach = glm::vec4(r.reach.min_reach, r.reach.max_reach, r.reach.max_angle, r.reach.min_angle);
       drive.reach_axis = glm::vec4(r.reach.axis, 0.0f);
       data.drives.push_back(drive);
+      if (fits) data.fits.push_back(r.fit);
     }
     data.characters.push_back(g);
     data.joint_count += kind.skeleton.joints.size();

@@ -27,6 +27,8 @@ struct CrowdGpuData {
   std::vector<gpu::CharacterGpu> characters;
   std::vector<float> bone_scales;            // per character, per joint of its kind
   std::vector<gpu::DriveGpu> drives;         // per character, per drive of its kind
+  std::vector<retarget::FitReport> fits;     // per drive, what fitting its target did; empty
+                                             // when no kind fits its target to its reach
   std::uint64_t joint_count = 0;             // Σ joints over characters
   std::uint64_t drive_count = 0;             // Σ drives
   std::uint64_t bone_count = 0;              // Σ bones: the most capsules a frame can draw

@@ -473,17 +473,21 @@ FrameResult CrowdRenderer::slot_result(std::uint32_t slot) {
   result.capsules_drawn = args.capsule_count;
   // The subgroups' partial sums, added in index order: the same numbers every run.
   const auto* partials = reinterpret_cast<const gpu::StatsPartial*>(in.stats_readback.mapped());
-  double error_sum = 0.0, clamped = 0.0, drives = 0.0;
+  double error_sum = 0.0, clamped = 0.0, drives = 0.0, dropped = 0.0, missed = 0.0;
   for (std::uint32_t g = 0; g < partial_count_; ++g) {
     error_sum += partials[g].values.x;
     result.max_error = std::max(result.max_error, static_cast<double>(partials[g].values.y));
     clamped += partials[g].values.z;
     drives += partials[g].values.w;
+    dropped += partials[g].counts.x;
+    missed += partials[g].counts.y;
   }
   result.drives = static_cast<std::uint64_t>(drives);
+  result.missed = static_cast<std::uint64_t>(missed);
   if (drives > 0.0) {
     result.mean_error = error_sum / drives;
     result.clamped_fraction = clamped / drives;
+    result.dropped_fraction = dropped / drives;
   }
   return result;
 }

@@ -54,6 +54,9 @@ struct FrameResult {
   double mean_error = 0.0;              // effector to target (m), over every solved chain
   double max_error = 0.0;
   double clamped_fraction = 0.0;        // of targets the reach clamp moved
+  double dropped_fraction = 0.0;        // of targets dropped for the last reachable one (reach "drop")
+  std::uint64_t missed = 0;             // chains whose effector ended farther than the scene's
+                                        // tolerance from its target
 };
 
 class CrowdRenderer {

@@ -124,6 +124,7 @@ CharacterRetarget make_character_retarget(const VectorCurve& curve, const Skelet
     if (factor > 0.0f && shared->fit) {
       mapping = apply_fit(mapping, *shared->fit, factor);
       fit = shared->fit_report;
+      fit.moved *= factor;
     } else {
       FitTransform transform;
       mapping = fit_to_reach(mapping, fit_samples(curve), s.reach, options.target.fit_margin, transform, fit);

@@ -20,7 +20,9 @@
 //
 // Decisions where the paper is vague:
 // - "On a node / on a line" means within kOnGridLineTolerance of a cell's size, measured in the
-//   chart; such a point is snapped onto the node or line. The three cases agree on cell borders,
+//   chart: a ten-thousandth of a cell, well above what float rounding of a point and its chart
+//   leaves (a node written as a point comes back a few millionths of a cell off), well below
+//   anything visible; such a point is snapped onto the node or line. The three cases agree on cell borders,
 //   so the mapping is continuous everywhere and snapping moves a result by at most the tolerance
 //   times the target cell's size.
 // - Points outside the source grid are extrapolated from the border cell (the nearest cell's
@@ -51,7 +53,7 @@
 namespace crowd::retarget {
 
 inline constexpr int kMaxGridCells = 1024;            // per side
-inline constexpr float kOnGridLineTolerance = 1e-6f;  // fraction of a cell's size
+inline constexpr float kOnGridLineTolerance = 1e-4f;  // fraction of a cell's size
 inline constexpr float kMinGridSide = 1e-3f;          // m: fit_source_grid widens shorter sides
 
 // Throws InputError naming `where` unless rows and columns are in [1, kMaxGridCells] and u0 < u1,

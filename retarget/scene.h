@@ -174,4 +174,8 @@ Scene load_scene(const std::filesystem::path& path);
 // The scene shipped in the binary under `name` ("default"), or throws InputError.
 Scene builtin_scene(std::string_view name);
 
+// A kind's "target" as `crowd curve map --target` takes it: a name ("scaled", "fit-reach") or the
+// JSON object (scenes/README.md). Errors name `source` and the field.
+TargetSpec parse_target_spec(std::string_view text, const std::string& source);
+
 }  // namespace crowd::retarget

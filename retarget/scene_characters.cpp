@@ -49,10 +49,11 @@ std::string read_chain(const JsonField& field, const Skeleton& skeleton) {
 // One entry of "kinds" (or the "skeleton" shorthand): a tentacle with a range of links becomes
 // one kind per link count, sharing the entry's weight evenly.
 void read_kind(const JsonField& field, const fs::path& scene_path, std::vector<KindSpec>& kinds) {
-  field.expect_object({"skeleton", "name", "weight", "chain", "mirror_chain", "links"});
+  field.expect_object({"skeleton", "name", "weight", "chain", "mirror_chain", "links", "target", "reach", "placement"});
   const JsonField skeleton_field = field.required("skeleton");
   KindSpec kind;
   kind.weight = field.member("weight") ? field.member("weight")->as_positive_float() : 1.0f;
+  kind.target = read_target(field);
   std::vector<Skeleton> skeletons;
   if (const auto links = field.member("links")) {
     if (skeleton_field.as_string() != "tentacle")

@@ -33,6 +33,10 @@ Distribution read_distribution(const JsonField& field, float lowest, float highe
 
 CharactersSpec read_characters(const JsonField& field, const std::filesystem::path& scene_path);
 MotionSpec read_motion(const JsonField& field, const std::filesystem::path& scene_path);
+// A kind's "target", "reach" and "placement" (the kind's own object is `kind_field`).
+TargetSpec read_target(const JsonField& kind_field);
+// The "target" value alone (a name or an object); "fit-reach" sets spec.reach to Fit.
+void read_target_value(const JsonField& target, TargetSpec& spec);
 OverlaySpec read_overlays(const JsonField& field, int character_count);
 
 }  // namespace crowd::retarget::scene_detail

@@ -3,8 +3,9 @@
 // on the GPU; the CPU reference is retarget/crowd_motion.h):
 //   1. rest pose of the character's kind with its bone scales (character frame);
 //   2. per driven chain: sample the ONE stored curve at the character's time, map it through
-//      the grid onto the character's motion surface, clamp it to the chain's reach, solve the
-//      chain (two-bone or FABRIK with limits), and record target and error;
+//      the kind's grid onto the character's target surface, clamp it to the chain's reach (or
+//      hold the last reachable target), solve the chain (two-bone or FABRIK with limits), and
+//      record target, error, mapping case and reach outcome;
 //   3. forward kinematics around the solved chains, to world space;
 //   4. frustum culling, level of detail, capsule instances and indirect draw arguments;
 //   5. the effector-error statistics, reduced per subgroup (no barrier: on lavapipe a barrier
@@ -80,6 +81,7 @@ void main() {
   // rest pose, 2 after sampling and mapping the curve, 3 after the IK; 0 runs everything.
   uint stage_limit = frame.counts.z;
   vec4 my_stats = vec4(0.0);
+  vec4 my_counts = vec4(0.0);
 
   // Set by the posing phase, read by the capsule phase (after the subgroup's counters).
   CharacterGpu character;
@@ -118,7 +120,8 @@ void main() {
     // 2. The driven chains. They share the character's point of the curve (the mirror chain
     // takes it mirrored).
     bool driven = kind.joints.z > 0u && frame.counts.y != 0u && stage_limit != 1u;
-    vec3 curve_point = driven ? sample_curve(frame.time.x * character.speed + character.phase) : vec3(0.0);
+    float curve_time = frame.time.x * character.speed + character.phase;
+    vec3 curve_point = driven ? sample_curve(curve_time) : vec3(0.0);
     for (uint d = 0u; d < kind.joints.z && driven; ++d) {
       uint chain_first = d == 0u ? kind.chains.x : kind.chains.z;
       chain_bones = d == 0u ? kind.chains.y : kind.chains.w;
@@ -139,11 +142,21 @@ void main() {
         chain_has_limits = chain_has_limits || chain_limit[i].kind != CROWD_LIMIT_NONE;
       }
 
-      vec3 sample_point = curve_point;
-      if (mirrored != 0u) sample_point.x = -sample_point.x;
-      vec3 local_target = map_point(source_surface(mirrored), motion.source_grid[mirrored], target_surface(drive),
-                                    drive.target_grid, drive.height_scale, sample_point);
-      bool clamped = clamp_to_reach(local_target, drive.reach, drive.reach_axis.xyz);
+      Mapping mapping;
+      mapping.source = source_surface(mirrored);
+      mapping.source_grid = kind.source_grid[d];
+      mapping.cells = d == 0u ? kind.grid_cells.xy : kind.grid_cells.zw;
+      mapping.target = target_surface(drive);
+      mapping.target_grid = drive.target_grid;
+      mapping.height_scale = drive.height_scale;
+      mapping.mirrored = mirrored != 0u;
+      uint mapping_case;
+      vec3 local_target = map_curve_point(mapping, curve_point, mapping_case);
+      bool clamped = false, dropped = false;
+      if ((d == 0u ? kind.reach_mode.x : kind.reach_mode.y) == 1u)
+        local_target = drop_unreachable(mapping, drive.reach, drive.reach_axis.xyz, curve_time, local_target, dropped, clamped);
+      else
+        clamped = clamp_to_reach(local_target, drive.reach, drive.reach_axis.xyz);
       vec3 target = drive.chain_root + local_target;
 
       IkResultGpu ik;
@@ -167,10 +180,11 @@ void main() {
       result.clamped = clamped ? 1u : 0u;
       result.status = ik.status;
       result.iterations = ik.iterations;
-      result.pad0 = 0u;
+      result.flags = mapping_case | (dropped ? CROWD_DRIVE_DROPPED : 0u);
       drive_results.results[character.first_drive + d] = result;
       my_stats += vec4(ik.error, 0.0, clamped ? 1.0 : 0.0, 1.0);
       my_stats.y = max(my_stats.y, ik.error);
+      my_counts += vec4(dropped ? 1.0 : 0.0, ik.error > motion.ik.x ? 1.0 : 0.0, 0.0, 0.0);
     }
 
     if (stage_limit != 0u) in_crowd = false;  // timing a partial frame: nothing is drawn
@@ -268,6 +282,10 @@ void main() {
   // 5. Statistics.
   vec4 sums = subgroupAdd(my_stats);
   float largest = subgroupMax(my_stats.y);
-  if (subgroupElect())
-    stats[gl_WorkGroupID.x * gl_NumSubgroups + gl_SubgroupID].values = vec4(sums.x, largest, sums.z, sums.w);
+  vec4 counts = subgroupAdd(my_counts);
+  if (subgroupElect()) {
+    uint partial = gl_WorkGroupID.x * gl_NumSubgroups + gl_SubgroupID;
+    stats[partial].values = vec4(sums.x, largest, sums.z, sums.w);
+    stats[partial].counts = counts;
+  }
 }

@@ -18,7 +18,7 @@ layout(set = 0, binding = 9, std430) buffer ProbeDrawArgs { DrawArgs probe_draw_
 
 void main() {
   // Touch every block so no compiler may drop one.
-  probe_joints[0].parent = int(probe_frame.counts.x) + int(probe_motion.grid_cells.x);
+  probe_joints[0].parent = int(probe_frame.counts.x) + int(probe_motion.curve_info.x);
   probe_kinds[0].joints.x = uint(probe_joints[0].parent);
   probe_characters[0].speed = float(probe_kinds[0].joints.x);
   probe_drives[0].height_scale = probe_characters[0].speed;

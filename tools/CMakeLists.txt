@@ -14,6 +14,7 @@ add_library(crowd_cli STATIC
   frame_statistics.cpp
   output_folder.cpp
   pose_dump.cpp
+  reach_tally.cpp
   progress.cpp
   video_encoder.cpp
   view_command.cpp)

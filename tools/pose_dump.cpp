@@ -18,6 +18,20 @@ void append_xyz(std::string& line, glm::vec3 p, char separator) {
   line += retarget::float_text(p.z);
 }
 
+// The reach outcome and the mapping case of a drive result, as written in the dump.
+const char* reach_name(const gpu::DriveResultGpu& r) {
+  if ((r.flags & CROWD_DRIVE_DROPPED) != 0) return "dropped";
+  return r.clamped ? "clamped" : "inside";
+}
+
+const char* case_name(const gpu::DriveResultGpu& r) {
+  switch (r.flags & CROWD_DRIVE_CASE_MASK) {
+    case 0: return "node";
+    case 1: return "line";
+    default: return "cell";
+  }
+}
+
 }  // namespace
 
 PoseDump::PoseDump(std::filesystem::path path, const retarget::Scene& scene)
@@ -25,7 +39,7 @@ PoseDump::PoseDump(std::filesystem::path path, const retarget::Scene& scene)
   csv_ = path_.extension() == ".csv";
   out_.open(temporary_, std::ios::binary | std::ios::trunc);
   if (!out_) throw engine::OutputError("--dump-poses " + path_.string() + ": cannot create the file");
-  if (csv_) out_ << "frame,character,kind,item,index,x,y,z,error,clamped\n";
+  if (csv_) out_ << "frame,character,kind,item,index,x,y,z,error,clamped,reach,case\n";
 }
 
 PoseDump::~PoseDump() {
@@ -57,7 +71,7 @@ void PoseDump::write_frame(int frame, std::span<const retarget::Character> chara
         line += '"';
         line += ',';
         append_xyz(line, joints[layout[c].first_joint + j], ',');
-        line += ",,\n";
+        line += ",,,,\n";
       }
       for (std::size_t d = 0; d < drive_count; ++d) {
         const auto& r = drives[layout[c].first_drive + d];
@@ -68,7 +82,11 @@ void PoseDump::write_frame(int frame, std::span<const retarget::Character> chara
         append_xyz(line, r.target_world, ',');
         line += ',';
         line += retarget::float_text(r.error);
-        line += r.clamped ? ",1\n" : ",0\n";
+        line += r.clamped ? ",1," : ",0,";
+        line += reach_name(r);
+        line += ',';
+        line += case_name(r);
+        line += '\n';
       }
     } else {
       line += "{\"frame\":" + std::to_string(frame) + ",\"character\":" + std::to_string(c) + ",\"kind\":" +
@@ -85,7 +103,12 @@ void PoseDump::write_frame(int frame, std::span<const retarget::Character> chara
         append_xyz(line, r.target_world, ',');
         line += "],\"error\":";
         line += retarget::float_text(r.error);
-        line += r.clamped ? ",\"clamped\":true}" : ",\"clamped\":false}";
+        line += r.clamped ? ",\"clamped\":true" : ",\"clamped\":false";
+        line += ",\"reach\":\"";
+        line += reach_name(r);
+        line += "\",\"case\":\"";
+        line += case_name(r);
+        line += "\"}";
       }
       line += "]}\n";
     }

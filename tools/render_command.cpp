@@ -31,6 +31,7 @@
 #include "tools/output_folder.h"
 #include "tools/pose_dump.h"
 #include "tools/progress.h"
+#include "tools/reach_tally.h"
 #include "tools/video_encoder.h"
 
 namespace crowd::tools {
@@ -102,6 +103,8 @@ struct Summary {
   double mean_error = 0.0;        // over every solved chain of every frame (m)
   double max_error = 0.0;
   double clamped_fraction = 0.0;
+  double dropped_fraction = 0.0;
+  std::uint64_t missed = 0;       // targets the solver ended farther than the tolerance from
   std::size_t frames_measured = 0;
 };
 
@@ -121,23 +124,26 @@ Summary summarize(const std::vector<FrameRecord>& records) {
   summary.median_compute_ms = median(compute);
   summary.median_render_ms = median(render);
   summary.frames_measured = wall.size();
-  double error_sum = 0.0, clamped = 0.0, drives = 0.0;
+  double error_sum = 0.0, clamped = 0.0, dropped = 0.0, drives = 0.0;
   for (const auto& r : records) {
     error_sum += r.gpu.mean_error * static_cast<double>(r.gpu.drives);
     clamped += r.gpu.clamped_fraction * static_cast<double>(r.gpu.drives);
+    dropped += r.gpu.dropped_fraction * static_cast<double>(r.gpu.drives);
     drives += static_cast<double>(r.gpu.drives);
     summary.max_error = std::max(summary.max_error, r.gpu.max_error);
+    summary.missed += r.gpu.missed;
   }
   if (drives > 0.0) {
     summary.mean_error = error_sum / drives;
     summary.clamped_fraction = clamped / drives;
+    summary.dropped_fraction = dropped / drives;
   }
   return summary;
 }
 
 nlohmann::json stats_json(const retarget::Scene& scene, const engine::Context& context,
                           const engine::CrowdRenderer& renderer, const std::vector<FrameRecord>& records,
-                          const Summary& summary, double total_seconds) {
+                          const Summary& summary, const ReachTally& reach, double total_seconds) {
   nlohmann::json frames = nlohmann::json::array();
   for (const auto& r : records)
     frames.push_back({{"frame", r.frame},
@@ -151,11 +157,14 @@ nlohmann::json stats_json(const retarget::Scene& scene, const engine::Context& c
                       {"chains_solved", r.gpu.drives},
                       {"mean_effector_error_m", r.gpu.mean_error},
                       {"max_effector_error_m", r.gpu.max_error},
-                      {"clamped_fraction", r.gpu.clamped_fraction}});
+                      {"clamped_fraction", r.gpu.clamped_fraction},
+                      {"dropped_fraction", r.gpu.dropped_fraction},
+                      {"missed_targets", r.gpu.missed}});
   nlohmann::json kinds = nlohmann::json::array();
   for (const auto& kind : scene.characters.kinds)
     kinds.push_back({{"name", kind.name}, {"joints", kind.skeleton.joints.size()}, {"chain", kind.chain},
                      {"mirror_chain", kind.mirror_chain}});
+  nlohmann::json reach_json = reach.to_json();
   const auto& facts = context.facts();
   return {{"scene", scene.name},
           {"seed", scene.seed},
@@ -180,7 +189,11 @@ nlohmann::json stats_json(const retarget::Scene& scene, const engine::Context& c
             {"mean_effector_error_m", summary.mean_error},
             {"max_effector_error_m", summary.max_error},
             {"clamped_fraction", summary.clamped_fraction},
+            {"dropped_fraction", summary.dropped_fraction},
+            {"missed_targets", summary.missed},
+            {"missed_note", "a target is missed when the solved effector ends farther than motion.tolerance from it"},
             {"total_seconds", total_seconds}}},
+          {"reach", reach_json},
           {"frames", frames}};
 }
 
@@ -205,6 +218,7 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
   if (!options.dump_poses.empty()) dump = std::make_unique<PoseDump>(options.dump_poses, scene);
 
   const int frame_count = scene.render.last_frame - scene.render.first_frame + 1;
+  ReachTally reach(scene, characters, renderer.data());
   Progress progress("rendering", frame_count);
   std::vector<FrameRecord> records;
   for (int frame = scene.render.first_frame; frame <= scene.render.last_frame; ++frame) {
@@ -214,9 +228,14 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
     record.gpu = renderer.render_frame(frame);
     record.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
     engine::write_png(output.staged(frame_file_name(frame)), extent.width, extent.height, renderer.target().pixels());
-    if (dump)
-      dump->write_frame(frame, characters, renderer.data().characters, renderer.read_joint_positions(),
-                        renderer.read_drive_results());
+    if (scene.motion.enabled) {
+      const auto drive_results = renderer.read_drive_results();
+      reach.add_frame(drive_results);
+      if (dump)
+        dump->write_frame(frame, characters, renderer.data().characters, renderer.read_joint_positions(), drive_results);
+    } else if (dump) {
+      dump->write_frame(frame, characters, renderer.data().characters, renderer.read_joint_positions(), {});
+    }
     records.push_back(record);
     progress.advance(static_cast<int>(records.size()));
   }
@@ -231,7 +250,7 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const Summary summary = summarize(records);
   engine::write_file_atomically(output.staged("stats.json"),
-                                stats_json(scene, *context, renderer, records, summary, seconds).dump(2) + "\n");
+                                stats_json(scene, *context, renderer, records, summary, reach, seconds).dump(2) + "\n");
   output.commit();
   if (dump) dump->commit();
 
@@ -248,9 +267,13 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
                 "driver's shader compilation\n",
                 summary.median_wall_ms, summary.median_compute_ms, summary.median_render_ms);
   }
-  if (scene.motion.enabled)
-    std::printf("effectors:  mean error %.3g m, max %.3g m, %.1f%% of targets clamped to reach\n", summary.mean_error,
+  if (scene.motion.enabled) {
+    std::printf("effectors:  mean error %.3g m, max %.3g m, %.1f%% of targets clamped to reach", summary.mean_error,
                 summary.max_error, 100.0 * summary.clamped_fraction);
+    if (summary.dropped_fraction > 0.0) std::printf(", %.1f%% dropped", 100.0 * summary.dropped_fraction);
+    std::printf(", %llu missed by more than %g m\n", static_cast<unsigned long long>(summary.missed),
+                static_cast<double>(scene.motion.tolerance));
+  }
   if (dump) std::printf("poses:      %s\n", dump->path().string().c_str());
   if (ffmpeg) std::printf("video:      %s\n", options.video.c_str());
   std::printf("total:      %.2f s including start-up and PNG encoding\n", seconds);

@@ -10,7 +10,7 @@
 #define CROWD_PLAYBACK_CLAMP 3u
 
 vec3 curve_at_local_time(float local_time) {
-  uint count = motion.grid_cells.z;
+  uint count = motion.curve_info.x;
   float first = curve_vertices[0].w;
   float last = curve_vertices[count - 1u].w;
   float t = first + local_time;
@@ -36,12 +36,15 @@ vec3 curve_at_local_time(float local_time) {
 // C's fmod for a finite x and y > 0 (GLSL's mod floors instead of truncating).
 float fmod_c(float x, float y) { return x - y * trunc(x / y); }
 
-vec3 sample_curve(float time) {
-  uint count = motion.grid_cells.z;
+// played_time (retarget/curve_sampling.h): x the local time after the first vertex, y the
+// direction of play (+1, or −1 on a ping-pong's way back).
+vec2 played_time(float time) {
+  uint count = motion.curve_info.x;
   float length_s = motion.timing.y;
-  if (count == 1u || !(length_s > 0.0) || isinf(time) || isnan(time)) return curve_vertices[0].xyz;
-  uint mode = motion.grid_cells.w;
+  if (count == 1u || !(length_s > 0.0) || isinf(time) || isnan(time)) return vec2(0.0, 1.0);
+  uint mode = motion.curve_info.y;
   float local_time = 0.0;
+  float direction = 1.0;
   if (mode == CROWD_PLAYBACK_LOOP) {
     local_time = fmod_c(time, length_s);
     if (local_time < 0.0) local_time += length_s;
@@ -49,10 +52,16 @@ vec3 sample_curve(float time) {
     float phase = fmod_c(time, 2.0 * length_s);
     if (phase < 0.0) phase += 2.0 * length_s;
     local_time = phase <= length_s ? phase : 2.0 * length_s - phase;
+    direction = phase <= length_s ? 1.0 : -1.0;
   } else {
     local_time = clamp(time, 0.0, length_s);
   }
-  return curve_at_local_time(clamp(local_time, 0.0, length_s));
+  return vec2(clamp(local_time, 0.0, length_s), direction);
+}
+
+vec3 sample_curve(float time) {
+  if (motion.curve_info.x == 1u || !(motion.timing.y > 0.0) || isinf(time) || isnan(time)) return curve_vertices[0].xyz;
+  return curve_at_local_time(played_time(time).x);
 }
 
 // A motion surface: kind 0 plane (origin), 1 sphere (center, radius); orthonormal u and v.
@@ -101,7 +110,7 @@ float signed_height(Surface s, vec3 p) {
   return length(p - s.center) - s.radius;
 }
 
-const float kOnGridLineTolerance = 1e-6;
+const float kOnGridLineTolerance = 1e-4;  // retarget/grid_mapping.h
 
 bool snap_to_border(inout float fraction) {
   if (abs(fraction) <= kOnGridLineTolerance) { fraction = 0.0; return true; }
@@ -109,14 +118,16 @@ bool snap_to_border(inout float fraction) {
   return false;
 }
 
-// map_point (retarget/grid_mapping.cpp): the paper's cases (a) node, (b) grid line, (c) cell.
-vec3 map_point(Surface source, vec4 source_grid, Surface target, vec4 target_grid, float height_scale, vec3 p) {
+// map_point (retarget/grid_mapping.cpp): the paper's cases (a) node, (b) grid line, (c) cell,
+// which `mapping_case` reports (0, 1, 2). `cells`: the grids' columns and rows.
+vec3 map_point(Surface source, vec4 source_grid, uvec2 cells_count, Surface target, vec4 target_grid,
+               float height_scale, vec3 p, out uint mapping_case) {
   vec2 o = surface_chart(source, p);
   vec2 source_origin = source_grid.xy, source_cell = source_grid.zw;
   vec2 target_origin = target_grid.xy, target_cell = target_grid.zw;
   vec2 cells = (o - source_origin) / source_cell;
-  float i = clamp(floor(cells.x), 0.0, float(motion.grid_cells.x - 1u));
-  float j = clamp(floor(cells.y), 0.0, float(motion.grid_cells.y - 1u));
+  float i = clamp(floor(cells.x), 0.0, float(cells_count.x - 1u));
+  float j = clamp(floor(cells.y), 0.0, float(cells_count.y - 1u));
   vec2 a = source_origin + vec2(i, j) * source_cell;
   vec2 f = a + source_cell;
   vec2 a1 = target_origin + vec2(i, j) * target_cell;
@@ -127,12 +138,16 @@ vec3 map_point(Surface source, vec4 source_grid, Surface target, vec4 target_gri
   bool on_u_line = snap_to_border(along_v);
   vec2 o1;
   if (on_v_line && on_u_line) {
+    mapping_case = 0u;
     o1 = a1 + vec2(along_u, along_v) * target_cell;
   } else if (on_v_line) {
+    mapping_case = 1u;
     o1 = vec2(a1.x + along_u * target_cell.x, a1.y + along_v * (f1.y - a1.y));
   } else if (on_u_line) {
+    mapping_case = 1u;
     o1 = vec2(a1.x + along_u * (f1.x - a1.x), a1.y + along_v * target_cell.y);
   } else {
+    mapping_case = 2u;
     float b1 = a1.y + along_v * (f1.y - a1.y);
     float e1 = a1.y + along_v * (f1.y - a1.y);
     float v0 = 0.5 * (b1 + e1);
@@ -145,6 +160,29 @@ vec3 map_point(Surface source, vec4 source_grid, Surface target, vec4 target_gri
   return target.center + target.radius * direction + height * direction;
 }
 
+// One drive's mapping: the (mirrored) curve's surface and this kind's source grid onto the
+// character's target.
+struct Mapping {
+  Surface source;
+  vec4 source_grid;
+  uvec2 cells;
+  Surface target;
+  vec4 target_grid;
+  float height_scale;
+  bool mirrored;  // the drive follows the mirrored curve: x → −x before mapping
+};
+
+// A point of the stored curve (as stored, not mirrored) mapped onto the drive's target.
+vec3 map_curve_point(Mapping m, vec3 p, out uint mapping_case) {
+  if (m.mirrored) p.x = -p.x;
+  return map_point(m.source, m.source_grid, m.cells, m.target, m.target_grid, m.height_scale, p, mapping_case);
+}
+
+vec3 map_curve_point(Mapping m, vec3 p) {
+  uint ignored;
+  return map_curve_point(m, p, ignored);
+}
+
 // The unit direction in the plane of the axis and `direction`, `angle` from the axis
 // (retarget/reach.cpp; the fallback direction is straight down).
 vec3 at_reach_angle(vec3 direction, vec3 axis, float angle) {
@@ -154,8 +192,17 @@ vec3 at_reach_angle(vec3 direction, vec3 axis, float angle) {
   return axis * cos(angle) + normalize(side) * sin(angle);
 }
 
-// clamp_to_reach (retarget/reach.h) about the origin of the chain-root frame: reach x min, y max
+// within_reach (retarget/reach.h) about the origin of the chain-root frame: reach x min, y max
 // distance, z the largest and w the least angle from unit `axis`.
+bool within_reach(vec3 p, vec4 reach, vec3 axis) {
+  float distance = length(p);
+  if (distance > reach.y * (1.0 + 1e-6) || distance < reach.x * (1.0 - 1e-6)) return false;
+  if (!(reach.z < 3.14159265 || reach.w > 0.0)) return true;
+  float angle = angle_between(distance > 0.0 ? p / distance : vec3(0.0, -1.0, 0.0), axis);
+  return angle <= reach.z + 1e-6 && angle >= reach.w - 1e-6;
+}
+
+// clamp_to_reach (retarget/reach.h) about the origin of the chain-root frame.
 bool clamp_to_reach(inout vec3 p, vec4 reach, vec3 axis) {
   float distance = length(p);
   vec3 direction = distance > 0.0 ? p / distance : vec3(0.0, -1.0, 0.0);
@@ -180,6 +227,79 @@ bool clamp_to_reach(inout vec3 p, vec4 reach, vec3 axis) {
   }
   if (moved) p = bound * direction;
   return moved;
+}
+
+// drop_unreachable (retarget/reach_drop.h): the last reachable target behind the mapped point,
+// walking back along the played curve. Returns the target; `dropped` when it is one held behind,
+// `clamped` when nothing on the curve was reachable and the point was clamped instead.
+float knot_time(uint i) {
+  uint count = motion.curve_info.x;
+  return i < count ? curve_vertices[i].w - curve_vertices[0].w : motion.timing.w;
+}
+
+// The nearest knot strictly before (direction +1) or after (−1) `local`, or −1.
+int knot_behind(float local, float direction) {
+  int count = int(motion.curve_info.x) + (motion.timing.z != 0.0 ? 1 : 0);
+  int low = 0, high = count;
+  while (low < high) {
+    int middle = (low + high) / 2;
+    float t = knot_time(uint(middle));
+    bool before = direction > 0.0 ? t < local : t <= local;
+    if (before) low = middle + 1; else high = middle;
+  }
+  if (direction > 0.0) return low - 1;
+  return low < count ? low : -1;
+}
+
+// `mapped`: the mapped point at `time` (curve time), already computed by the caller.
+vec3 drop_unreachable(Mapping m, vec4 reach, vec3 axis, float time, vec3 mapped, out bool dropped, out bool clamped) {
+  dropped = false;
+  clamped = false;
+  if (within_reach(mapped, reach, axis)) return mapped;
+  vec2 played = played_time(time);
+  float local = played.x;
+  float direction = played.y;
+  float length_s = motion.timing.y;
+  float budget = length_s;
+  bool closed = motion.timing.z != 0.0;
+  uint mode = motion.curve_info.y;
+  int steps = 2 * (int(motion.curve_info.x) + (closed ? 1 : 0)) + 4;  // as retarget/reach_drop.cpp
+  for (int step = 0; step < steps && budget > 0.0; ++step) {
+    int k = knot_behind(local, direction);
+    if (k < 0) {
+      if (mode == CROWD_PLAYBACK_CLAMP) break;
+      if (mode == CROWD_PLAYBACK_PING_PONG) {
+        direction = -direction;
+        continue;
+      }
+      local = length_s;
+      if (!closed) {
+        vec3 end = map_curve_point(m, curve_at_local_time(local));
+        if (within_reach(end, reach, axis)) {
+          dropped = true;
+          return end;
+        }
+      }
+      continue;
+    }
+    float next = knot_time(uint(k));
+    if (abs(next - local) > budget) next = local - direction * budget;
+    budget -= abs(next - local);
+    if (within_reach(map_curve_point(m, curve_at_local_time(next)), reach, axis)) {
+      float inside = next, outside = local;
+      for (int b = 0; b < 20; ++b) {  // retarget/reach_drop.h kDropBisections
+        float middle = 0.5 * (inside + outside);
+        if (within_reach(map_curve_point(m, curve_at_local_time(middle)), reach, axis)) inside = middle; else outside = middle;
+      }
+      dropped = true;
+      return map_curve_point(m, curve_at_local_time(inside));
+    }
+    local = next;
+  }
+  clamped = true;
+  vec3 p = mapped;
+  clamp_to_reach(p, reach, axis);
+  return p;
 }
 
 #endif

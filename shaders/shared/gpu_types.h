@@ -76,9 +76,8 @@ struct SurfaceGpu {
 // What every character shares about the ONE stored curve (uniform buffer).
 struct MotionUniforms {
   CROWD_ALIGN16 SurfaceGpu source[2];  // the curve's surface: [0] as stored, [1] mirrored
-  CROWD_ALIGN16 vec4 source_grid[2];   // xy (u0, v0), zw cell size (Δu, Δv), likewise
-  CROWD_ALIGN16 uvec4 grid_cells;      // x columns, y rows, z vertex count, w playback mode
-                                       // (1 loop, 2 ping-pong, 3 clamp; auto is resolved)
+  CROWD_ALIGN16 uvec4 curve_info;      // x vertex count, y playback mode (1 loop, 2 ping-pong,
+                                       // 3 clamp; auto is resolved), zw unused
   CROWD_ALIGN16 vec4 timing;           // x first vertex time, y playback length (s), z closed
                                        // (0/1), w period (s)
   CROWD_ALIGN16 vec4 ik;               // x FABRIK tolerance (m), y iteration cap, zw unused
@@ -113,6 +112,11 @@ struct KindGpu {
   CROWD_ALIGN16 vec4 pole[CROWD_MAX_DRIVES];  // per drive: the chain's pole (character frame), w unused
   CROWD_ALIGN16 vec4 silhouette;  // the distant level of detail, one capsule at scale 1: x bottom
                                   // and y top of its axis above the root (m), z radius, w unused
+  // Per drive: the source grid the curve is meshed with for this kind's target (its cells), xy
+  // (u0, v0) and zw the cell size (Δu, Δv) on the (mirrored) curve's surface.
+  CROWD_ALIGN16 vec4 source_grid[CROWD_MAX_DRIVES];
+  CROWD_ALIGN16 uvec4 grid_cells;  // x, y columns and rows of drive 0; z, w of drive 1
+  CROWD_ALIGN16 uvec4 reach_mode;  // x, y per drive: 0 clamp (also after a fit), 1 drop; zw unused
 };
 
 // One character: where it stands, how it looks, where its data lives.
@@ -149,13 +153,20 @@ struct DriveResultGpu {
   uint clamped;                    // 1: the reach clamp moved the target
   uint status;                     // IkStatus (0 reached, 1 out of reach, 2 limited, 3 cap)
   uint iterations;
-  uint pad0;
+  uint flags;                      // bits 0-1 the curve point's mapping case (0 node, 1 grid line,
+                                   // 2 cell); bit 2: dropped (the target held is the last reachable)
 };
 
+#define CROWD_DRIVE_CASE_MASK 3u
+#define CROWD_DRIVE_DROPPED 4u
+
 // Per subgroup of crowd_pose.comp (work group × subgroups per group + subgroup), summed by the
-// host in index order: x Σ effector error (m), y max error, z clamped drives, w drives.
+// host in index order: values x Σ effector error (m), y max error, z clamped drives, w drives;
+// counts x dropped drives, y missed drives (the effector ends farther than the tolerance from
+// its target), zw unused.
 struct StatsPartial {
   CROWD_ALIGN16 vec4 values;
+  CROWD_ALIGN16 vec4 counts;
 };
 
 // A bone to draw: the capsule a-b (the segment swept by a sphere of `radius`), plus the joint

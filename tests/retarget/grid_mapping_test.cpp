@@ -159,7 +159,8 @@ TEST(GridMappingTest, ThreeCasesOnAPlaneMatchHandComputedPoints) {
       {{1, 0.25f, 0}, {7, 2, 16}, MappingCase::GridLine},   // (b) v-line u = 1: a/b = 1/4
       {{0.25f, 0.5f, 0.1f}, {8, 2.2f, 13.75f}, MappingCase::Cell},  // (c) (0.25, 0.5) -> (10.75, 7)
       {{1.5f, 0.75f, 0}, {9, 2, 17.5f}, MappingCase::Cell},         // (c) (1.5, 0.75) -> (14.5, 8)
-      {{1.00001f, 0.5f, 0}, {8, 2, 16.00003f}, MappingCase::Cell},  // just inside the right cell
+      {{1.00005f, 0.5f, 0}, {8, 2, 16}, MappingCase::GridLine},     // half the tolerance off: snapped
+      {{1.0002f, 0.5f, 0}, {8, 2, 16.0006f}, MappingCase::Cell},    // twice it: just inside the right cell
       {{-0.5f, 0.5f, 0}, {8, 2, 11.5f}, MappingCase::Cell},         // extrapolated left
       {{2.5f, 1.5f, 0}, {12, 2, 20.5f}, MappingCase::Cell},         // extrapolated beyond a corner
   };

@@ -55,7 +55,7 @@ TEST(SharedLayout, SurfaceGpu) {
 
 TEST(SharedLayout, MotionUniforms) {
   expect_layout("MotionUniforms", sizeof(crowd::gpu::MotionUniforms),
-                {CROWD_MEMBER(MotionUniforms, source), CROWD_MEMBER(MotionUniforms, source_grid), CROWD_MEMBER(MotionUniforms, grid_cells), CROWD_MEMBER(MotionUniforms, timing), CROWD_MEMBER(MotionUniforms, ik)});
+                {CROWD_MEMBER(MotionUniforms, source), CROWD_MEMBER(MotionUniforms, curve_info), CROWD_MEMBER(MotionUniforms, timing), CROWD_MEMBER(MotionUniforms, ik)});
 }
 
 TEST(SharedLayout, SkeletonJoint) {
@@ -65,7 +65,8 @@ TEST(SharedLayout, SkeletonJoint) {
 
 TEST(SharedLayout, KindGpu) {
   expect_layout("KindGpu", sizeof(crowd::gpu::KindGpu),
-                {CROWD_MEMBER(KindGpu, joints), CROWD_MEMBER(KindGpu, chains), CROWD_MEMBER(KindGpu, drive_info), CROWD_MEMBER(KindGpu, pole), CROWD_MEMBER(KindGpu, silhouette)});
+                {CROWD_MEMBER(KindGpu, joints), CROWD_MEMBER(KindGpu, chains), CROWD_MEMBER(KindGpu, drive_info), CROWD_MEMBER(KindGpu, pole), CROWD_MEMBER(KindGpu, silhouette),
+                 CROWD_MEMBER(KindGpu, source_grid), CROWD_MEMBER(KindGpu, grid_cells), CROWD_MEMBER(KindGpu, reach_mode)});
 }
 
 TEST(SharedLayout, CharacterGpu) {
@@ -81,12 +82,12 @@ TEST(SharedLayout, DriveGpu) {
 
 TEST(SharedLayout, DriveResultGpu) {
   expect_layout("DriveResultGpu", sizeof(crowd::gpu::DriveResultGpu),
-                {CROWD_MEMBER(DriveResultGpu, target_world), CROWD_MEMBER(DriveResultGpu, error), CROWD_MEMBER(DriveResultGpu, clamped), CROWD_MEMBER(DriveResultGpu, status), CROWD_MEMBER(DriveResultGpu, iterations), CROWD_MEMBER(DriveResultGpu, pad0)});
+                {CROWD_MEMBER(DriveResultGpu, target_world), CROWD_MEMBER(DriveResultGpu, error), CROWD_MEMBER(DriveResultGpu, clamped), CROWD_MEMBER(DriveResultGpu, status), CROWD_MEMBER(DriveResultGpu, iterations), CROWD_MEMBER(DriveResultGpu, flags)});
 }
 
 TEST(SharedLayout, StatsPartial) {
   expect_layout("StatsPartial", sizeof(crowd::gpu::StatsPartial),
-                {CROWD_MEMBER(StatsPartial, values)});
+                {CROWD_MEMBER(StatsPartial, values), CROWD_MEMBER(StatsPartial, counts)});
 }
 
 TEST(SharedLayout, CapsuleInstance) {

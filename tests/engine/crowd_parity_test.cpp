@@ -6,6 +6,7 @@
 // input (every character's phase shifted) must break that agreement, so the comparison can fail.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -49,6 +50,8 @@ struct ParityReport {
   std::size_t joints_off = 0;       // beyond the tolerance
   std::size_t errors_off = 0;       // effector errors that disagree
   std::size_t clamps_off = 0;       // clamp flags that disagree
+  std::size_t outcomes_off = 0;     // mapping cases or drop flags that disagree
+  std::size_t dropped = 0;          // targets the CPU dropped (reach "drop")
   std::size_t limited_characters = 0;
   float worst_relative = 0.0f;      // largest joint distance / chain length
   std::string worst_where;
@@ -122,6 +125,11 @@ ParityReport compare(const Scene& scene, const std::vector<Character>& cpu_chara
           const auto& gpu = results[layout.first_drive + d];
           if (std::abs(gpu.error - cpu_drives[d].ik.error) > tolerance) ++report.errors_off;
           if ((gpu.clamped != 0) != cpu_drives[d].clamped) ++report.clamps_off;
+          const bool dropped = cpu_drives[d].reach == crowd::retarget::ReachOutcome::Dropped;
+          report.dropped += dropped ? 1 : 0;
+          if (((gpu.flags & CROWD_DRIVE_DROPPED) != 0) != dropped ||
+              (gpu.flags & CROWD_DRIVE_CASE_MASK) != static_cast<std::uint32_t>(cpu_drives[d].mapping_case))
+            ++report.outcomes_off;
         }
       }
     }
@@ -130,17 +138,19 @@ ParityReport compare(const Scene& scene, const std::vector<Character>& cpu_chara
   return report;
 }
 
-void expect_parity(const Scene& scene, std::size_t minimum_characters = 1000) {
+ParityReport expect_parity(const Scene& scene, std::size_t minimum_characters = 1000) {
   const auto characters = crowd::retarget::generate_crowd(scene.characters, scene.seed, scene.motion);
-  ASSERT_GE(characters.size(), minimum_characters);
+  EXPECT_GE(characters.size(), minimum_characters);
   const ParityReport report = compare(scene, characters, characters);
   EXPECT_GT(report.joints_compared, 0u);
   EXPECT_EQ(report.joints_off, 0u) << "of " << report.joints_compared << " joints; worst " << report.worst_relative
                                    << " × chain length at " << report.worst_where;
   EXPECT_EQ(report.errors_off, 0u);
   EXPECT_EQ(report.clamps_off, 0u);
+  EXPECT_EQ(report.outcomes_off, 0u);
   std::printf("parity: %zu joints, %zu character-frames held by limits, worst %.3g × chain length (%s)\n",
               report.joints_compared, report.limited_characters, report.worst_relative, report.worst_where.c_str());
+  return report;
 }
 
 TEST(CrowdParity, HumanoidsTwoBoneArmsAndTheirMirror) {
@@ -170,6 +180,45 @@ TEST(CrowdParity, AMixOfKindsInOneDispatch) {
   expect_parity(scene_from(R"({"count": 1200, "kinds": [
       {"skeleton": "humanoid", "chain": "left_arm", "mirror_chain": "right_arm", "weight": 2},
       {"skeleton": "arm2"}, {"skeleton": "tentacle", "links": {"min": 3, "max": 9}}]})"));
+}
+
+// A builtin-relative scene with `kind` as its one kind's extra fields, following `curve`.
+Scene target_scene(const std::string& kind, const std::string& curve = "curves/hand_wave.json",
+                   const std::string& layout = R"("layout": {"kind": "grid", "spacing": 1.3, "jitter": 0.3})") {
+  const std::string text = R"({"seed": 13, "characters": {"count": 1000, "kinds": [{"skeleton": "humanoid",
+      "chain": "left_arm", "mirror_chain": "right_arm", )" + kind + R"(}], )" + layout + R"(,
+      "scale": {"min": 0.6, "max": 1.4}, "limbs": [{"chains": ["left_arm", "right_arm"], "scale": {"min": 0.7, "max": 1.4}}],
+      "facing_jitter_deg": 60},
+    "motion": {"curve": ")" + curve + R"(", "phase_s": {"min": 0, "max": 3}, "speed": {"min": 0.7, "max": 1.3}}})";
+  return crowd::retarget::parse_scene(text, "builtin:parity.json");
+}
+
+TEST(CrowdParity, PlanePatchesInTheCharactersFrameWithTheirOwnCells) {
+  expect_parity(target_scene(R"("target": {"kind": "plane", "center": [0.2, 1.2, 0.3], "normal": [0, 0, 1],
+      "up": [0, 1, 0], "size": [0.4, 0.25], "cells": [3, 7]})", "curves/house_stroke.json"));
+}
+
+TEST(CrowdParity, OneWorldPlaneForEveryCharacter) {
+  expect_parity(target_scene(R"("target": {"kind": "plane", "frame": "world", "center": [0, 1.3, 0], "normal": [0, 0, 1],
+      "size": [0.6, 0.5]})", "curves/hand_wave.json", R"("layout": {"kind": "ring", "radius": 0.5, "face_center": false})"));
+}
+
+TEST(CrowdParity, SpherePatchesAboutTheChainRootFittedToTheReach) {
+  expect_parity(target_scene(R"("target": {"kind": "sphere", "center": "chain_root", "radius_of_reach": 0.95,
+      "zero": [0, 0.2, 1], "longitude_deg": [-55, 55], "latitude_deg": [-40, 40], "cells": [6, 6]}, "reach": "fit")",
+                             "curves/house_stroke.json"));
+}
+
+TEST(CrowdParity, TheScaledSurfaceFittedToTheReach) {
+  expect_parity(target_scene(R"("target": "fit-reach", "placement": "rest-effector")", "curves/house_stroke.json"));
+}
+
+TEST(CrowdParity, UnreachableTargetsDroppedForTheLastReachableOne) {
+  // A wall a little too far and too high for the smaller characters: part of every stroke lies
+  // beyond their arms.
+  const ParityReport report = expect_parity(target_scene(R"("target": {"kind": "plane", "center": [0.2, 1.45, 0.42],
+      "size": [0.5, 0.4]}, "reach": "drop")", "curves/house_stroke.json"));
+  EXPECT_GT(report.dropped, 100u);
 }
 
 TEST(CrowdParity, JointsHangingOffASolvedChainFollowItsRotations) {

@@ -129,7 +129,8 @@ for p in poses:
     assert 0.3 < p["joints"][0][1] < 2.0, p["joints"][0]  # the hips, scaled 0.5 to 1.5
     assert len(p["targets"]) == 2, p["targets"]  # left_arm, then its mirror right_arm
     for target, hand in zip(p["targets"], (8, 12)):  # joints 8 and 12: left_hand, right_hand
-        assert set(target) == {"position", "error", "clamped"} and isinstance(target["clamped"], bool), target
+        assert set(target) == {"position", "error", "clamped", "reach", "case"} and isinstance(target["clamped"], bool), target
+        assert target["reach"] == ("clamped" if target["clamped"] else "inside") and target["case"] in ("node", "line", "cell"), target
         # The error is the distance from the chain's effector, as dumped, to its target.
         assert abs(math.dist(target["position"], p["joints"][hand]) - target["error"]) < 1e-4, (p, target)
     # Mirror images in the character frame: both hands at the same height.
@@ -157,7 +158,7 @@ JSON
     python3 - poses.csv poses.jsonl "$source/scenes/skeletons/humanoid.json" <<'PY' || fail "CSV pose dump content"
 import csv, json, math, sys
 rows = list(csv.reader(open(sys.argv[1], newline="")))
-assert rows[0] == "frame,character,kind,item,index,x,y,z,error,clamped".split(","), rows[0]
+assert rows[0] == "frame,character,kind,item,index,x,y,z,error,clamped,reach,case".split(","), rows[0]
 lines = [json.loads(line) for line in open(sys.argv[2])]
 humanoid = [j["name"] for j in json.load(open(sys.argv[3]))["joints"]]
 joints_of = {"humanoid": humanoid, "tentacle-3": ["base", "j1", "j2", "tip"], "tentacle-4": ["base", "j1", "j2", "j3", "tip"]}
@@ -168,17 +169,18 @@ for p in lines:  # the CSV holds exactly what the JSON lines hold, in the same o
     names = joints_of[p["kind"]]
     assert len(p["joints"]) == len(names) and len(p["targets"]) == (2 if p["kind"] == "humanoid" else 1), p
     head = [str(p["frame"]), str(p["character"]), p["kind"]]
-    expected += [head + ["joint", n] + [repr(x) for x in j] + ["", ""] for n, j in zip(names, p["joints"])]
-    expected += [head + ["target", str(d)] + [repr(x) for x in t["position"]] + [repr(t["error"]), "1" if t["clamped"] else "0"]
+    expected += [head + ["joint", n] + [repr(x) for x in j] + ["", "", "", ""] for n, j in zip(names, p["joints"])]
+    expected += [head + ["target", str(d)] + [repr(x) for x in t["position"]] +
+                 [repr(t["error"]), "1" if t["clamped"] else "0", t["reach"], t["case"]]
                  for d, t in enumerate(p["targets"])]
 assert len(rows) == 1 + len(expected), (len(rows), len(expected))
 for got, want in zip(rows[1:], expected):
-    assert len(got) == 10 and got[:5] == want[:5], (got, want)
+    assert len(got) == 12 and got[:5] == want[:5], (got, want)
     assert [float(x) for x in got[5:8]] == [float(x) for x in want[5:8]], (got, want)
     if got[3] == "joint":
-        assert got[8:] == ["", ""], got
+        assert got[8:] == ["", "", "", ""], got
     else:
-        assert float(got[8]) == float(want[8]) >= 0 and got[9] == want[9], (got, want)
+        assert float(got[8]) == float(want[8]) >= 0 and got[9:] == want[9:], (got, want)
 PY
     ;;
   unknown_skeleton)

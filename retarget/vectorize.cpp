@@ -70,14 +70,16 @@ DVec3 tangent(const PlayedCurve& curve, const Stretch& stretch, int p, int windo
 
 // Paper III.B on one stretch: appends the vertices after stretch.first, up to and including last.
 void fit_tangents(const PlayedCurve& curve, const Stretch& stretch, double distance, int window,
-                  std::vector<int>& positions) {
+                  std::vector<int>& positions, std::vector<FittedTangent>& tangents) {
   int p = stretch.first;
   DVec3 direction = tangent(curve, stretch, p, window);
+  tangents.push_back({p, glm::vec3(direction)});
   for (int j = p + 1; j < stretch.last; ++j) {
     if (distance_to_line(curve[j], curve[p], direction) < distance) continue;
     positions.push_back(j);
     p = j;
     direction = tangent(curve, stretch, p, window);
+    tangents.push_back({p, glm::vec3(direction)});
   }
   positions.push_back(stretch.last);
 }
@@ -205,7 +207,7 @@ Vectorization vectorize(const RawCurve& curve, const VectorizeOptions& options) 
     const bool soft_last = curve.closed && end == n && !cusp_at[n];
     const Stretch stretch{first, end, soft_first ? before_start : first, soft_last ? after_end : end};
     if (options.fit == FitMethod::Tangent)
-      fit_tangents(played, stretch, distance, window, positions);
+      fit_tangents(played, stretch, distance, window, positions, result.tangents);
     else
       fit_least_squares(played, stretch, distance, positions);
   }

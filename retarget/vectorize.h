@@ -62,8 +62,16 @@ struct VectorizeOptions {
   int tangent_window = 2;  // w (samples each side), FitMethod::Tangent; ≥ 1
 };
 
+// A tangent line the tangent fit drew (paper III.B, Fig. 3): through the sample at playback
+// position `position`, along unit `direction` (zero when every sample in reach coincides).
+struct FittedTangent {
+  int position = 0;
+  glm::vec3 direction{0.0f};
+};
+
 struct Vectorization {
   PlaybackOrder playback;
+  std::vector<FittedTangent> tangents;  // FitMethod::Tangent: every tangent, in playback order
   CuspDetection cusps;          // sample indices of the RawCurve, in its captured order
   std::vector<int> vertices;    // RawCurve sample index of each vertex, in playback order
   std::vector<int> positions;   // playback position of each vertex (positions.front() == 0)

@@ -5,7 +5,9 @@ add_library(crowd_cli STATIC
   bench_command.cpp
   cpu_crowd_timer.cpp
   curve_command.cpp
-  curve_figures.cpp
+  curve_map_figure.cpp
+  curve_plot_figure.cpp
+  figure_support.cpp
   curve_input.cpp
   svg_canvas.cpp
   info_command.cpp

@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <glm/common.hpp>
@@ -24,6 +25,7 @@
 #include "tools/curve_figures.h"
 #include "tools/curve_input.h"
 #include "tools/exit_codes.h"
+#include "tools/frame_range.h"
 
 namespace crowd::tools {
 
@@ -98,17 +100,7 @@ retarget::VectorCurveOptions vector_curve_options(const VectorizeCli& cli, const
   } else if (cli.surface != "auto") {
     throw retarget::InputError("--surface " + cli.surface + ": expected auto, plane or sphere");
   }
-  const auto x = cli.grid.find('x');
-  try {
-    if (x == std::string::npos) throw std::invalid_argument("no x");
-    std::size_t used = 0;
-    options.grid_rows = std::stoi(cli.grid.substr(0, x), &used);
-    if (used != x) throw std::invalid_argument("rows");
-    options.grid_columns = std::stoi(cli.grid.substr(x + 1), &used);
-    if (used != cli.grid.size() - x - 1) throw std::invalid_argument("columns");
-  } catch (const std::exception&) {
-    throw retarget::InputError("--grid " + cli.grid + ": expected ROWSxCOLUMNS, e.g. 8x8");
-  }
+  std::tie(options.grid_rows, options.grid_columns) = parse_pair(cli.grid, "--grid", "ROWSxCOLUMNS, e.g. 8x8");
   return options;
 }
 
@@ -242,6 +234,7 @@ struct MapCli {
   VectorizeCli vectorize;
   MapFigureOptions map;
   std::string output;
+  bool json = false;
 };
 
 // The stored curve to map: a VectorCurve file as written by `vectorize -o`, or samples to
@@ -252,13 +245,59 @@ retarget::VectorCurve stored_curve(const VectorizeCli& cli) {
   return retarget::build_vector_curve(raw, vector_curve_options(cli, raw)).curve;
 }
 
+const char* case_name(int mapping_case) { return mapping_case == 0 ? "node" : mapping_case == 1 ? "line" : "cell"; }
+const char* reach_name(int reach) { return reach == 0 ? "inside" : reach == 1 ? "clamped" : "dropped"; }
+
+nlohmann::json map_json(const MapFigure& figure) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const auto& p : figure.points)
+    points.push_back({{"t", p.time},
+                      {"source", {p.source.x, p.source.y, p.source.z}},
+                      {"mapped", {p.mapped.x, p.mapped.y, p.mapped.z}},
+                      {"target", {p.target.x, p.target.y, p.target.z}},
+                      {"case", case_name(p.mapping_case)},
+                      {"reach", reach_name(p.reach)}});
+  return {{"ratio", figure.ratio},
+          {"target_length_m", figure.target_length},
+          {"standard_length_m", figure.standard_length},
+          {"target", figure.target_kind},
+          {"reach", figure.reach_mode},
+          {"marked", {{"points", figure.marked}, {"node", figure.cases[0]}, {"line", figure.cases[1]}, {"cell", figure.cases[2]}}},
+          {"clamped", figure.clamped},
+          {"dropped", figure.dropped},
+          {"fit",
+           {{"changed", figure.fit.changed},
+            {"scale", figure.fit.scale},
+            {"moved_m", figure.fit.moved},
+            {"curve_points", figure.fit.samples},
+            {"outside_before", figure.fit.outside_before},
+            {"outside_after", figure.fit.outside_after}}},
+          {"frame", "target chain-root frame (m); source: the standard model's chain-root frame"},
+          {"points", points}};
+}
+
 int run_map(const MapCli& cli) {
   const auto curve = stored_curve(cli.vectorize);
   const auto figure = map_figure(curve, cli.map, std::filesystem::path(cli.vectorize.input.path).filename().string());
   engine::write_file_atomically(cli.output, figure.svg);
+  if (cli.json) {
+    std::printf("%s\n", map_json(figure).dump().c_str());
+    return kExitSuccess;
+  }
   std::printf("ratio:      %.4f (target chain %.3f m, standard %.3f m)\n", figure.ratio, figure.target_length,
               figure.standard_length);
-  std::printf("clamped:    %.1f%% of the mapped curve was out of the target's reach\n", 100.0 * figure.clamped_fraction);
+  std::printf("target:     %s, reach %s\n", figure.target_kind.c_str(), figure.reach_mode.c_str());
+  std::printf("cases:      %d marked points (vertices and grid-line crossings): %d on a node, %d on a grid line, %d "
+              "inside a cell\n",
+              figure.marked, figure.cases[0], figure.cases[1], figure.cases[2]);
+  const auto samples = static_cast<double>(figure.points.size());
+  std::printf("reach:      %.1f%% of the mapped curve clamped, %.1f%% dropped\n", 100.0 * figure.clamped / samples,
+              100.0 * figure.dropped / samples);
+  if (figure.fit.changed)
+    std::printf("fit:        the target scaled by %.3f and moved %.3f m; %d of %d curve points were out of reach, %d "
+                "are now\n",
+                figure.fit.scale, figure.fit.moved, figure.fit.outside_before, figure.fit.samples,
+                figure.fit.outside_after);
   std::printf("wrote %s\n", cli.output.c_str());
   return kExitSuccess;
 }
@@ -290,11 +329,13 @@ Command add_curve_command(CLI::App& app) {
 
   auto map_cli = std::make_shared<MapCli>();
   auto* map = curve->add_subcommand(
-      "map", "SVG of the source grid, a target's surface grid and the mapped curve (CURVE: CSV samples, or a "
-             "VectorCurve .json written by vectorize -o)");
+      "map", "SVG of the source grid beside a target's surface grid with the mapped curve, each point marked by "
+             "its mapping case (CURVE: CSV samples, or a VectorCurve .json written by vectorize -o)");
   add_vectorize_options(*map, map_cli->vectorize);
   add_map_figure_options(*map, map_cli->map);
   map->add_option("-o,--output", map_cli->output, "SVG file to write")->required();
+  map->add_flag("--json", map_cli->json,
+                "Print the mapping as one JSON object: every resampled point with its case and reach outcome");
 
   return {curve, [=] {
             if (vectorize->parsed()) return run_vectorize(*vectorize_cli);

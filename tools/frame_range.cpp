@@ -33,15 +33,19 @@ FrameRange parse_frame_range(const std::string& text, const std::string& option)
   return {*first, *last};
 }
 
-ImageSize parse_image_size(const std::string& text, const std::string& option) {
+std::pair<int, int> parse_pair(const std::string& text, const std::string& option, const std::string& expected) {
   const auto x = text.find('x');
-  const auto width = x == std::string::npos ? std::nullopt : parse_int(std::string_view(text).substr(0, x));
-  const auto height = x == std::string::npos ? std::nullopt : parse_int(std::string_view(text).substr(x + 1));
-  if (!width || !height)
-    throw retarget::InputError(option + " " + text + ": expected WIDTHxHEIGHT in pixels, e.g. 1280x720");
-  if (*width < 16 || *height < 16 || *width > 16384 || *height > 16384)
+  const auto a = x == std::string::npos ? std::nullopt : parse_int(std::string_view(text).substr(0, x));
+  const auto b = x == std::string::npos ? std::nullopt : parse_int(std::string_view(text).substr(x + 1));
+  if (!a || !b) throw retarget::InputError(option + " " + text + ": expected " + expected);
+  return {*a, *b};
+}
+
+ImageSize parse_image_size(const std::string& text, const std::string& option) {
+  const auto [width, height] = parse_pair(text, option, "WIDTHxHEIGHT in pixels, e.g. 1280x720");
+  if (width < 16 || height < 16 || width > 16384 || height > 16384)
     throw retarget::InputError(option + " " + text + ": each side must be between 16 and 16384 pixels");
-  return {*width, *height};
+  return {width, height};
 }
 
 }  // namespace crowd::tools

@@ -51,7 +51,8 @@ assert s["capsules_max"] == 300 * 20, s["capsules_max"]  # 21 joints: 20 bones a
 frames = s["frames"]
 assert [f["frame"] for f in frames] == [0, 1, 2, 3, 4], frames
 keys = {"frame", "wall_ms", "gpu_compute_ms", "gpu_render_ms", "characters_drawn", "characters_coarse",
-        "characters_distant", "capsules_drawn", "chains_solved", "mean_effector_error_m", "max_effector_error_m", "clamped_fraction"}
+        "characters_distant", "capsules_drawn", "chains_solved", "mean_effector_error_m", "max_effector_error_m", "clamped_fraction",
+        "dropped_fraction", "missed_targets"}
 for f in frames:
     assert set(f) == keys, sorted(set(f) ^ keys)
     assert all(isinstance(f[k], (int, float)) and math.isfinite(f[k]) and f[k] >= 0 for k in keys), f
@@ -60,8 +61,16 @@ for f in frames:
     assert 0 < f["capsules_drawn"] <= s["capsules_max"], f
     assert f["chains_solved"] == 600, f  # left arm and its mirror, every character
     assert f["mean_effector_error_m"] <= f["max_effector_error_m"] < 0.05, f
-    assert f["clamped_fraction"] <= 1, f
+    assert f["clamped_fraction"] <= 1 and f["dropped_fraction"] == 0 and f["missed_targets"] == 0, f
 m = s["summary"]
+assert m["missed_targets"] == 0 and m["dropped_fraction"] == 0, m
+reach = s["reach"]  # per kind, and the characters the reach touched
+assert [k["name"] for k in reach["kinds"]] == ["humanoid"], reach
+kind = reach["kinds"][0]
+assert kind["targets"] == 5 * 600 and kind["missed"] == 0 and kind["target"] == "scaled" and kind["reach"] == "clamp", kind
+assert abs(kind["clamped"] / kind["targets"] - m["clamped_fraction"]) < 1e-9, (kind, m)
+assert reach["characters_affected"] == len(reach["characters"]), reach
+assert sum(c["clamped"] for c in reach["characters"]) == kind["clamped"], reach
 assert m["frames"] == 5 and m["frames_measured"] == 4, m
 assert math.isclose(m["max_effector_error_m"], max(f["max_effector_error_m"] for f in frames)), m
 assert abs(m["mean_effector_error_m"] - sum(f["mean_effector_error_m"] for f in frames) / 5) < 1e-9, m
@@ -318,7 +327,20 @@ PY
     # Identical but for the file name in the title: the stored curve round-trips exactly.
     sed 's/wave\.json/hand_wave_3d.csv/' map_from_stored.svg | cmp -s map.svg - \
       || fail "mapping the stored curve differs from mapping its samples"
-    expect_in stdout "ratio:" ;;
+    expect_in stdout "ratio:"
+    # A wall patch of its own cells, fitted to the reach, as JSON: every point with its case.
+    expect_status "$(run curve map "$source/scenes/curves/house_stroke.json" --skeleton humanoid --chain left_arm \
+      --proportions 1 --target '{"kind": "plane", "center": [0.25, 1.25, 0.3], "size": [0.5, 0.3]}' --cells 4x6 \
+      --reach fit --json -o wall.svg)" 0
+    python3 - stdout <<'PY' || fail "curve map --json content"
+import json, sys
+m = json.load(open(sys.argv[1]))
+assert m["target"] == "plane" and m["reach"] == "fit" and m["clamped"] == 0, m
+assert len(m["points"]) == 401 and {p["case"] for p in m["points"]} <= {"node", "line", "cell"}, m["points"][:3]
+assert m["marked"]["line"] > 0 and m["marked"]["cell"] > 0 and m["marked"]["node"] >= 1, m["marked"]
+assert all(p["reach"] == "inside" for p in m["points"]), m
+PY
+    grep -q "<svg" wall.svg || fail "no SVG written" ;;
   curve_bad_input)
     printf 'x,y\n0,0\n1,nan\n2,0\n3,1\n' > nan.csv
     expect_status "$(run curve vectorize nan.csv -o out.json)" 2
@@ -335,6 +357,12 @@ PY
     printf '{"name": "x", "joints": [}' > bad_skeleton.json
     expect_status "$(run curve map five.csv --closed open --skeleton bad_skeleton.json -o map.svg)" 2
     expect_in stderr "bad_skeleton.json:1"; expect_nothing_written map.svg
+    expect_status "$(run curve map five.csv --closed open --target '{"kind": "plane", "size": [0.5]}' -o map.svg)" 2
+    expect_in stderr "--target:1:"; expect_in stderr "size"; expect_nothing_written map.svg
+    expect_status "$(run curve map five.csv --closed open --target fit-reach --reach clamp -o map.svg)" 2
+    expect_in stderr "--reach clamp"; expect_nothing_written map.svg
+    expect_status "$(run curve map five.csv --closed open --cells 4by6 -o map.svg)" 2
+    expect_in stderr "--cells 4by6: expected ROWSxCOLUMNS"; expect_nothing_written map.svg
     expect_status "$(run curve vectorize missing.csv)" 2
     expect_in stderr "missing.csv" ;;
   view_bad_input)

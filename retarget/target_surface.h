@@ -78,8 +78,8 @@ struct SpherePatch {
   float radius_of_reach = 0.8f;        // fraction of the chain's largest reach, (0, 1]
   glm::vec3 pole{0.0f, 1.0f, 0.0f};    // unit
   glm::vec3 zero{0.0f, 0.0f, 1.0f};    // longitude 0; not along the pole
-  glm::vec2 longitude{-0.7f, 0.7f};    // rad, λ0 < λ1, within [−π, π]
-  glm::vec2 latitude{-0.5f, 0.5f};     // rad, φ0 < φ1, within (−π/2, π/2)
+  glm::vec2 longitude{-0.6981317f, 0.6981317f};  // rad (±40°), λ0 < λ1, within [−π, π]
+  glm::vec2 latitude{-0.5235988f, 0.5235988f};   // rad (±30°), φ0 < φ1, within (−π/2, π/2)
 };
 
 struct TargetSpec {

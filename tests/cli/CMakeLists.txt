@@ -3,7 +3,7 @@
 set(CROWD_CLI_CASES
   version help info render_default missing_scene malformed_scene unknown_field negative_count
   bad_frames unwritable_output too_many_characters no_vulkan_device
-  dump_poses_jsonl dump_poses_csv unknown_skeleton bad_distribution missing_curve malformed_curve
+  dump_poses_jsonl dump_poses_csv wall_writing_dump unknown_skeleton bad_distribution missing_curve malformed_curve
   zero_count video_without_ffmpeg video_with_ffmpeg bench_smoke
   curve_vectorize curve_metrics curve_figures curve_bad_input
   view_bad_input view_no_display view_screenshot view_record_script)

@@ -192,6 +192,34 @@ for got, want in zip(rows[1:], expected):
         assert float(got[8]) == float(want[8]) >= 0 and got[9:] == want[9:], (got, want)
 PY
     ;;
+  wall_writing_dump)
+    # The shipped wall scene, validated, its pose dump read back: every writer's left hand on its
+    # patch of the wall (0.24 m in front of its root, 1.2 m up, 0.32 × 0.28 m), the same place on
+    # it for all at every frame, and no target clamped.
+    expect_status "$(run render "$source/scenes/wall_writing.json" --validate --frames 0-89 --size 64x64 -o out \
+      --dump-poses poses.jsonl)" 0
+    python3 - poses.jsonl "$source/scenes/wall_writing.json" <<'PY' || fail "wall writing pose dump"
+import json, sys
+scene = json.load(open(sys.argv[2]))
+roots = [c["position"] for c in scene["characters"]["list"]]
+patch = scene["characters"]["kinds"][0]["target"]
+cx, cy, cz = patch["center"]
+w, h = patch["size"]
+frames = {}
+for line in open(sys.argv[1]):
+    p = json.loads(line)
+    hand = p["joints"][8]  # left_hand
+    x, y, z = (hand[i] - roots[p["character"]][i] for i in range(3))
+    assert abs(z - cz) <= 1e-4, ("off the wall", p["frame"], p["character"], z)
+    assert abs(x - cx) <= w / 2 + 1e-4 and abs(y - cy) <= h / 2 + 1e-4, ("off the patch", p["frame"], p["character"], x, y)
+    assert not p["targets"][0]["clamped"] and p["targets"][0]["reach"] == "inside", p["targets"]
+    frames.setdefault(p["frame"], []).append((x, y))
+assert len(frames) == 90
+for frame, places in frames.items():
+    assert len(places) == 7
+    assert all(abs(a - places[0][0]) <= 1e-4 and abs(b - places[0][1]) <= 1e-4 for a, b in places), (frame, places)
+PY
+    ;;
   unknown_skeleton)
     printf '{\n  "characters": {\n    "count": 4,\n    "kinds": [{"skeleton": "robot"}]\n  }\n}\n' > bad.json
     expect_status "$(run render bad.json -o out)" 2

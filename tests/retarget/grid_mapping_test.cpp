@@ -48,14 +48,7 @@ MotionSurface sphere(glm::vec3 center, float radius, const glm::mat3& rotation =
 }
 
 SourceGrid grid(int columns, int rows, float u0, float u1, float v0, float v1) {
-  SourceGrid g;
-  g.columns = columns;
-  g.rows = rows;
-  g.u0 = u0;
-  g.u1 = u1;
-  g.v0 = v0;
-  g.v1 = v1;
-  return g;
+  return test::chart_grid(columns, rows, u0, u1, v0, v1);
 }
 
 // The surface moved by the rigid motion p -> rotation · p + translation.

@@ -12,6 +12,8 @@
 #include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 
+#include "retarget/vector_curve.h"
+
 namespace crowd::test {
 
 // Uniform in [low, high).
@@ -27,6 +29,18 @@ inline glm::mat3 random_rotation(std::mt19937& rng) {
   glm::vec3 axis = random_vector(rng, 1.0f);
   if (glm::length(axis) < 1e-3f) axis = {0, 1, 0};
   return glm::mat3_cast(glm::angleAxis(uniform(rng, 0, 2 * std::numbers::pi_v<float>), glm::normalize(axis)));
+}
+
+// A chart rectangle of `columns` × `rows` cells over [u0, u1] × [v0, v1].
+inline retarget::SourceGrid chart_grid(int columns, int rows, float u0, float u1, float v0, float v1) {
+  retarget::SourceGrid g;
+  g.columns = columns;
+  g.rows = rows;
+  g.u0 = u0;
+  g.u1 = u1;
+  g.v0 = v0;
+  g.v1 = v1;
+  return g;
 }
 
 inline bool finite(glm::vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }

@@ -30,16 +30,7 @@ using ::testing::ThrowsMessage;
 
 constexpr float kPi = std::numbers::pi_v<float>;
 
-SourceGrid rectangle(int columns, int rows, float u0, float u1, float v0, float v1) {
-  SourceGrid g;
-  g.columns = columns;
-  g.rows = rows;
-  g.u0 = u0;
-  g.u1 = u1;
-  g.v0 = v0;
-  g.v1 = v1;
-  return g;
-}
+using test::chart_grid;
 
 MotionSurface random_plane(std::mt19937& rng) {
   const glm::mat3 r = random_rotation(rng);
@@ -64,7 +55,7 @@ SourceGrid random_grid(std::mt19937& rng, int columns, int rows, const MotionSur
   const float scale = surface.kind == SurfaceKind::Sphere ? surface.radius : 1.0f;
   const float u0 = uniform(rng, -0.8f, 0.2f) * scale, v0 = uniform(rng, -0.9f, 0.1f) * scale;
   const float width = uniform(rng, 0.2f, 0.8f) * scale, height = uniform(rng, 0.2f, 0.8f) * scale;
-  return rectangle(columns, rows, u0, u0 + width, v0, v0 + height);
+  return chart_grid(columns, rows, u0, u0 + width, v0, v0 + height);
 }
 
 // The target point of chart fraction (fu, fv) of a grid, computed without the mapping: a plane's
@@ -223,7 +214,7 @@ TargetContext context_for(const VectorCurve& curve, glm::vec3 chain_root = glm::
 VectorCurve square_source(int cells) {
   VectorCurve curve;
   curve.vertices = {{{0.0f, 0.0f, 0.0f}, 0.0f, false, 0}};
-  curve.grid = rectangle(cells, cells, -0.1f, 0.1f, -0.1f, 0.1f);
+  curve.grid = chart_grid(cells, cells, -0.1f, 0.1f, -0.1f, 0.1f);
   return curve;
 }
 

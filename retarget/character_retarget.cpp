@@ -153,7 +153,8 @@ RetargetStep retarget_step(const VectorCurve& curve, const CharacterRetarget& ch
   glm::vec3 local_target = mapped.position;
   // IV.B: only reachable targets are effective.
   if (options.target.reach == ReachMode::Drop) {
-    const DropResult held = drop_unreachable(curve, character.mapping, character.reach, curve_time, options.playback);
+    const DropResult held =
+        drop_unreachable(curve, character.mapping, character.reach, curve_time, options.playback, mapped.position);
     local_target = held.target;
     step.reach = held.dropped ? ReachOutcome::Dropped : held.clamped ? ReachOutcome::Clamped : ReachOutcome::Inside;
   } else if (clamp_to_reach(local_target, character.reach)) {
@@ -176,6 +177,15 @@ RetargetStep retarget_step(const VectorCurve& curve, const CharacterRetarget& ch
   }
   chain_rotations(chain, joints, local_rotations, global_rotations);
   return step;
+}
+
+std::string to_string(ReachOutcome outcome) {
+  switch (outcome) {
+    case ReachOutcome::Inside: return "inside";
+    case ReachOutcome::Clamped: return "clamped";
+    case ReachOutcome::Dropped: break;
+  }
+  return "dropped";
 }
 
 }  // namespace crowd::retarget

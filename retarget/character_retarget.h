@@ -23,6 +23,7 @@
 #pragma once
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
@@ -96,6 +97,8 @@ CharacterRetarget make_character_retarget(const VectorCurve& curve, const Skelet
 
 // How the target of a frame came about.
 enum class ReachOutcome { Inside, Clamped, Dropped };
+
+std::string to_string(ReachOutcome outcome);  // "inside", "clamped", "dropped"
 
 struct RetargetStep {
   glm::vec3 mapped_target{0.0f};  // character frame, before the reach is applied

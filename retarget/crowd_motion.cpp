@@ -4,7 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
-#include <mutex>
+#include <system_error>
 #include <thread>
 #include <stdexcept>
 
@@ -38,8 +38,9 @@ CrowdMotion::CrowdMotion(const Scene& scene) : scene_(&scene) {
   for (std::size_t k = 0; k < drives_.size(); ++k)
     for (std::size_t d = 0; d < drives_[k].size(); ++d) jobs.push_back({k, d});
   std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
+  // One slot per job, so that of several bad kinds the first in the scene is the one reported,
+  // whatever the threads' timing.
+  std::vector<std::exception_ptr> failures(jobs.size());
   const auto work = [&] {
     for (std::size_t j = next++; j < jobs.size(); j = next++) {
       try {
@@ -50,17 +51,21 @@ CrowdMotion::CrowdMotion(const Scene& scene) : scene_(&scene) {
             make_drive_template(curve(drive.mirrored), kind.skeleton, chain,
                                 drive_options(static_cast<int>(jobs[j].kind), jobs[j].drive, nullptr));
       } catch (...) {
-        const std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
+        failures[j] = std::current_exception();
       }
     }
   };
   const std::size_t threads = std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), jobs.size());
   std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  try {
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  } catch (const std::system_error&) {
+    // No more threads to be had: the ones started and this one share the work.
+  }
   work();
   for (std::thread& thread : pool) thread.join();
-  if (failure) std::rethrow_exception(failure);
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
 }
 
 // What every drive of a kind shares (the motion's ratio, playback, solver and its limits, the

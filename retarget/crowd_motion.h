@@ -44,8 +44,11 @@ class CrowdMotion {
   }
   bool enabled() const { return scene_->motion.enabled; }
 
-  // The per-character retarget of drive `d` of `character` (built on demand: cheap, and keeps
-  // memory O(curve) here). Throws InputError for bad proportions.
+  // The per-character retarget of drive `d` of `character`, built on demand (keeping memory
+  // O(curve) here): cheap when the character's chain is a scaled copy of its kind's, which every
+  // scene's proportions give (the kind's template of reach and fit is scaled); otherwise its
+  // reach (tens of milliseconds for a limited FABRIK chain) and fit are worked out anew.
+  // Throws InputError for bad proportions.
   CharacterRetarget make_drive(const Character& character, std::size_t d) const;
   // The same with the character's proportions (character_proportions) already worked out.
   CharacterRetarget make_drive(const Character& character, std::size_t d, const Proportions& proportions) const;

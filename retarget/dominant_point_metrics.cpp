@@ -10,6 +10,7 @@
 
 #include "retarget/curve.h"
 #include "retarget/input_error.h"
+#include "retarget/segment_distance.h"
 
 namespace crowd::retarget {
 namespace {
@@ -22,14 +23,6 @@ double distance_to_line(DVec3 p, DVec3 a, DVec3 b) {
   const double length2 = glm::dot(chord, chord);
   if (length2 == 0.0) return glm::length(p - a);
   return glm::length(glm::cross(p - a, chord)) / std::sqrt(length2);
-}
-
-// Distance from p to the segment from a to b (to a itself when a == b).
-double distance_to_segment(DVec3 p, DVec3 a, DVec3 b) {
-  const DVec3 chord = b - a;
-  const double length2 = glm::dot(chord, chord);
-  const double t = length2 > 0.0 ? std::clamp(glm::dot(p - a, chord) / length2, 0.0, 1.0) : 0.0;
-  return glm::length(p - (a + t * chord));
 }
 
 std::vector<int> validated(std::span<const glm::vec3> points, bool closed, std::span<const int> dominant) {

@@ -314,4 +314,13 @@ void map_points(const GridMapping& mapping, std::span<const glm::vec3> source_po
   for (std::size_t k = 0; k < source_points.size(); ++k) target_points[k] = map_point(mapping, source_points[k]);
 }
 
+std::string to_string(MappingCase mapping_case) {
+  switch (mapping_case) {
+    case MappingCase::Node: return "node";
+    case MappingCase::GridLine: return "line";
+    case MappingCase::Cell: break;
+  }
+  return "cell";
+}
+
 }  // namespace crowd::retarget

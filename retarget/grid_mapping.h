@@ -91,6 +91,8 @@ SurfaceGrid build_target_surface(const MotionSurface& source, const SourceGrid& 
 
 enum class MappingCase { Node, GridLine, Cell };  // the paper's cases (a), (b), (c)
 
+std::string to_string(MappingCase mapping_case);  // "node", "line", "cell"
+
 struct MappedPoint {
   glm::vec3 position{0.0f};
   MappingCase mapping_case = MappingCase::Cell;

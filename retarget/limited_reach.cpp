@@ -159,12 +159,7 @@ ReachLimits estimate(const ChainRig& rig, ChainSolverKind solver, const IkOption
   // to it (in the band's own coordinates: the angle's cosine and the distance, each 0 at one edge
   // and 1 at the other) past it, so that a patch the solver handles badly (near a tentacle's rest
   // line) is cut out wherever it sits, a cone becoming a band about the axis if need be.
-  const float thickness = best.max_reach - best.min_reach;
-  const float width = best.max_angle - best.min_angle;
-  best.min_reach += kMargin * thickness;
-  best.max_reach -= kMargin * thickness;
-  if (best.min_angle > 0.0f) best.min_angle += kMargin * width;
-  if (best.max_angle < kAllDirections) best.max_angle -= kMargin * width;
+  best = shrunk_reach(best, kMargin);
   for (int check = 0; check < kChecks; ++check) {
     const float cos_low = std::cos(best.min_angle), cos_high = std::cos(best.max_angle);
     // The band's edges in its own coordinates, moved in by the misses.

@@ -43,8 +43,6 @@ double cone_angle(glm::dvec3 direction, const ReachLimits& limits) {
   return std::atan2(glm::length(glm::cross(direction, axis)), glm::dot(direction, axis));
 }
 
-bool has_band(const ReachLimits& limits) { return limits.max_angle < kAllDirections || limits.min_angle > 0.0f; }
-
 // The unit direction in the plane of the axis and `direction`, `angle` from the axis.
 glm::dvec3 at_angle(glm::dvec3 direction, const ReachLimits& limits, double angle) {
   const glm::dvec3 axis(limits.axis);
@@ -64,10 +62,25 @@ bool within_reach(glm::vec3 point, const ReachLimits& limits) {
   const double distance = glm::length(offset);
   if (distance > limits.max_reach * (1.0 + kReachTolerance) || distance < limits.min_reach * (1.0 - kReachTolerance))
     return false;
-  if (!has_band(limits)) return true;
+  if (!limits_directions(limits)) return true;
   const double angle = cone_angle(distance > 0.0 ? offset / distance : glm::dvec3(limits.fallback_direction), limits);
   return angle <= static_cast<double>(limits.max_angle) + kConeTolerance &&
          angle >= static_cast<double>(limits.min_angle) - kConeTolerance;
+}
+
+bool limits_directions(const ReachLimits& limits) {
+  return limits.max_angle < kAllDirections || limits.min_angle > 0.0f;
+}
+
+ReachLimits shrunk_reach(const ReachLimits& limits, float fraction) {
+  ReachLimits inner = limits;
+  const float thickness = limits.max_reach - limits.min_reach;
+  inner.min_reach += fraction * thickness;
+  inner.max_reach -= fraction * thickness;
+  const float width = limits.max_angle - limits.min_angle;
+  if (limits.min_angle > 0.0f) inner.min_angle += fraction * width;
+  if (limits.max_angle < kAllDirections) inner.max_angle -= fraction * width;
+  return inner;
 }
 
 ReachLimits scaled_reach(const ReachLimits& limits, float factor) {
@@ -86,7 +99,7 @@ bool clamp_to_reach(glm::vec3& point, const ReachLimits& limits) {
   const double min_reach = limits.min_reach;
   glm::dvec3 direction = distance > 0.0 ? offset / distance : glm::dvec3(limits.fallback_direction);
   bool moved = false;
-  if (has_band(limits)) {
+  if (limits_directions(limits)) {
     const double angle = cone_angle(direction, limits);
     if (angle > static_cast<double>(limits.max_angle) + kConeTolerance) {
       direction = at_angle(direction, limits, limits.max_angle);

@@ -51,6 +51,13 @@ bool within_reach(glm::vec3 point, const ReachLimits& limits);
 // The sector scaled about its root by `factor` (> 0): distances times factor, directions kept.
 ReachLimits scaled_reach(const ReachLimits& limits, float factor);
 
+// The sector with `fraction` of its thickness taken off each end, and of its angular width off
+// each edge that limits directions (an open edge, 0 or π, stays).
+ReachLimits shrunk_reach(const ReachLimits& limits, float fraction);
+
+// Whether the sector leaves out some directions (max_angle < π or min_angle > 0).
+bool limits_directions(const ReachLimits& limits);
+
 // The reach of a chain about `root`. Throws InputError when the chain is empty or a length is
 // negative or not finite.
 ReachLimits chain_reach(std::span<const float> bone_lengths, glm::vec3 root = glm::vec3(0.0f));

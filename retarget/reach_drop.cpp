@@ -37,13 +37,13 @@ class Knots {
 }  // namespace
 
 DropResult drop_unreachable(const VectorCurve& curve, const GridMapping& mapping, const ReachLimits& reach, float time,
-                            PlaybackMode mode) {
+                            PlaybackMode mode, glm::vec3 mapped) {
+  DropResult result;
+  result.target = mapped;
+  if (within_reach(mapped, reach)) return result;
   mode = resolved_playback(curve, mode);
   const PlayedTime played = played_time(curve, time, mode);
-  const auto mapped_at = [&](float local) { return map_point(mapping, curve_at_local_time(curve, local)); };
-  DropResult result;
-  result.target = mapped_at(played.local);
-  if (within_reach(result.target, reach)) return result;
+  const auto inside_at = [&](float local) { return within_reach(map_point(mapping, curve_at_local_time(curve, local)), reach); };
 
   const float length = playback_length(curve);
   const Knots knots(curve);
@@ -60,27 +60,31 @@ DropResult drop_unreachable(const VectorCurve& curve, const GridMapping& mapping
         continue;
       }
       local = length;  // a loop: the closing point (closed) or the end of the previous pass (open)
-      if (!curve.closed) {
-        const glm::vec3 end = mapped_at(local);
-        if (within_reach(end, reach)) {
-          result.target = end;
-          result.dropped = true;
-          return result;
-        }
+      if (!curve.closed && inside_at(local)) {
+        result.target = map_point(mapping, curve_at_local_time(curve, local));
+        result.dropped = true;
+        return result;
       }
       continue;
     }
     float next = knots.at(k);
     if (std::fabs(next - local) > budget) next = local - static_cast<float>(direction) * budget;
     budget -= std::fabs(next - local);
-    if (within_reach(mapped_at(next), reach)) {
-      // The crossing between `next` (inside) and `local` (outside).
-      float inside = next, outside = local;
+    // The segment in steps: its middle may pass through the reach while both ends lie outside.
+    float outside = local;
+    for (int s = 1; s <= kDropSubsteps; ++s) {
+      const float at = local + (next - local) * (static_cast<float>(s) / static_cast<float>(kDropSubsteps));
+      if (!inside_at(at)) {
+        outside = at;
+        continue;
+      }
+      // The crossing between `at` (inside) and `outside`.
+      float inside = at;
       for (int b = 0; b < kDropBisections; ++b) {
         const float middle = 0.5f * (inside + outside);
-        if (within_reach(mapped_at(middle), reach)) inside = middle; else outside = middle;
+        if (inside_at(middle)) inside = middle; else outside = middle;
       }
-      result.target = mapped_at(inside);
+      result.target = map_point(mapping, curve_at_local_time(curve, inside));
       result.dropped = true;
       return result;
     }

@@ -8,11 +8,12 @@
 // by walking back along the curve from the current point, in the order it was played: toward
 // the start on a forward pass, toward the end on a ping-pong's way back, across the wrap of a
 // closed loop, over the jump back of a looping open curve (to the end of the previous pass),
-// turning at a ping-pong's ends, and stopping at the start of a clamped one. The vertices are
-// tried one after the other, each mapped; at the first one inside, the crossing on its segment
-// is found by kDropBisections bisections of the curve's time (the segment is straight on the
-// source surface, not on the target's). The walk covers at most one pass of the curve; when no
-// point of it is reachable, the target is clamped instead.
+// turning at a ping-pong's ends, and stopping at the start of a clamped one. Each segment is
+// tried at kDropSubsteps points, each mapped (a segment whose ends both lie outside may pass
+// through the reach between them); at the first one inside, the crossing is found by
+// kDropBisections bisections of the curve's time (the segment is straight on the source surface,
+// not on the target's). The walk covers at most one pass of the curve; when no point of it is
+// reachable, the target is clamped instead.
 #pragma once
 #include <glm/vec3.hpp>
 
@@ -23,6 +24,7 @@
 
 namespace crowd::retarget {
 
+inline constexpr int kDropSubsteps = 8;
 inline constexpr int kDropBisections = 20;
 
 struct DropResult {
@@ -32,8 +34,9 @@ struct DropResult {
 };
 
 // The target at curve time `time` (the character's clock times its speed plus its phase) under
-// `mode`. Allocates nothing.
+// `mode`; `mapped` is the curve's point at that time, mapped (the caller has it already).
+// Allocates nothing.
 DropResult drop_unreachable(const VectorCurve& curve, const GridMapping& mapping, const ReachLimits& reach, float time,
-                            PlaybackMode mode);
+                            PlaybackMode mode, glm::vec3 mapped);
 
 }  // namespace crowd::retarget

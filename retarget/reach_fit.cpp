@@ -18,19 +18,6 @@ constexpr int kTurnSteps = 90;       // the turn is tried in steps of 2°, eithe
 constexpr int kBisections = 14;
 constexpr int kShiftSteps = 16;
 
-ReachLimits shrunk(const ReachLimits& reach, float margin) {
-  ReachLimits inner = reach;
-  const float thickness = reach.max_reach - reach.min_reach;
-  inner.min_reach += margin * thickness;
-  inner.max_reach -= margin * thickness;
-  const float width = reach.max_angle - reach.min_angle;
-  if (reach.min_angle > 0.0f) inner.min_angle += margin * width;
-  if (reach.max_angle < kAllDirections) inner.max_angle -= margin * width;
-  return inner;
-}
-
-bool has_band(const ReachLimits& reach) { return reach.max_angle < kAllDirections || reach.min_angle > 0.0f; }
-
 int count_outside(const GridMapping& mapping, std::span<const glm::vec3> samples, const ReachLimits& limits) {
   int outside = 0;
   for (const glm::vec3& p : samples)
@@ -89,14 +76,15 @@ FitTransform fit_root_sphere(const GridMapping& mapping, std::span<const glm::ve
   FitTransform transform;
   const glm::vec2 middle = grid_middle(mapping.target_grid());
   transform.chart_from = transform.chart_to = middle;
-  if (has_band(inner)) {
-    glm::quat turn;
+  if (limits_directions(inner)) {
+    glm::quat turn(1.0f, 0.0f, 0.0f, 0.0f);
     if (find_turn(mapped_directions(mapping, samples, inner), inner, turn)) {
       transform.turn = turn;
     } else {
-      // Smaller about the patch's middle until some turn fits (as large as bisection finds).
+      // Smaller about the patch's middle until some turn fits (as large as bisection finds); no
+      // turn at all where none ever does.
       float fits = 0.0f, fails = 1.0f;
-      glm::quat fitting_turn = turn;
+      glm::quat fitting_turn(1.0f, 0.0f, 0.0f, 0.0f);
       for (int b = 0; b < kBisections; ++b) {
         FitTransform candidate = transform;
         candidate.chart_scale = 0.5f * (fits + fails);
@@ -151,7 +139,7 @@ FitTransform fit_chart(const GridMapping& mapping, std::span<const glm::vec3> sa
   const glm::vec2 c0 = 0.5f * (low + high);
   // The best spot: the middle of the reachable area in the direction of the curve's middle.
   glm::vec3 toward = safe_normalize(target.point(c0) - inner.root, inner.axis);
-  if (has_band(inner)) {
+  if (limits_directions(inner)) {
     const float angle = std::clamp(polar(toward, inner), inner.min_angle, inner.max_angle);
     const glm::vec3 side = safe_normalize(toward - inner.axis * glm::dot(inner.axis, toward), any_perpendicular(inner.axis));
     toward = inner.axis * std::cos(angle) + side * std::sin(angle);
@@ -244,7 +232,7 @@ GridMapping fit_to_reach(const GridMapping& mapping, std::span<const glm::vec3> 
   report = FitReport{};
   report.samples = static_cast<int>(samples.size());
   report.outside_before = count_outside(mapping, samples, reach);
-  const ReachLimits inner = shrunk(reach, margin);
+  const ReachLimits inner = shrunk_reach(reach, margin);
   if (count_outside(mapping, samples, inner) == 0) return mapping;
   transform = about_root(mapping.target(), reach) ? fit_root_sphere(mapping, samples, inner)
                                                   : fit_chart(mapping, samples, inner);

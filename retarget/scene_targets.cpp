@@ -158,7 +158,13 @@ TargetSpec read_target(const JsonField& kind_field) {
       reach->fail("the target \"fit-reach\" fits the reach; leave \"reach\" out or make it \"fit\"");
     spec.reach = mode;
   }
-  if (const auto placement = kind_field.member("placement")) spec.placement = read_named(*placement, parse_start_placement);
+  if (const auto placement = kind_field.member("placement")) {
+    if (spec.kind != TargetKind::Scaled)
+      placement->fail("places the start of a scaled target; a plane or sphere patch is placed by its own fields");
+    spec.placement = read_named(*placement, parse_start_placement);
+  }
+  if (target && target->value().is_object() && target->member("fit_margin") && spec.reach != ReachMode::Fit)
+    target->required("fit_margin").fail("applies with \"reach\": \"fit\" only");
   return spec;
 }
 

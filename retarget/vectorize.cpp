@@ -9,6 +9,7 @@
 
 #include "retarget/float_text.h"
 #include "retarget/input_error.h"
+#include "retarget/segment_distance.h"
 #include "retarget/symmetric_eigen.h"
 
 namespace crowd::retarget {
@@ -112,14 +113,6 @@ void fit_least_squares(const PlayedCurve& curve, const Stretch& stretch, double 
     first = end - 1;
   }
   positions.push_back(stretch.last);
-}
-
-// Distance from q to the segment from a to b (to a when they coincide).
-double distance_to_segment(DVec3 q, DVec3 a, DVec3 b) {
-  const DVec3 ab = b - a;
-  const double length2 = glm::dot(ab, ab);
-  const double t = length2 > 0.0 ? std::clamp(glm::dot(q - a, ab) / length2, 0.0, 1.0) : 0.0;
-  return glm::length(q - (a + t * ab));
 }
 
 // The guarantee (vectorize.h, step 4): appends to `out` the vertices after `first` up to and

@@ -245,9 +245,6 @@ retarget::VectorCurve stored_curve(const VectorizeCli& cli) {
   return retarget::build_vector_curve(raw, vector_curve_options(cli, raw)).curve;
 }
 
-const char* case_name(int mapping_case) { return mapping_case == 0 ? "node" : mapping_case == 1 ? "line" : "cell"; }
-const char* reach_name(int reach) { return reach == 0 ? "inside" : reach == 1 ? "clamped" : "dropped"; }
-
 nlohmann::json map_json(const MapFigure& figure) {
   nlohmann::json points = nlohmann::json::array();
   for (const auto& p : figure.points)
@@ -255,8 +252,8 @@ nlohmann::json map_json(const MapFigure& figure) {
                       {"source", {p.source.x, p.source.y, p.source.z}},
                       {"mapped", {p.mapped.x, p.mapped.y, p.mapped.z}},
                       {"target", {p.target.x, p.target.y, p.target.z}},
-                      {"case", case_name(p.mapping_case)},
-                      {"reach", reach_name(p.reach)}});
+                      {"case", retarget::to_string(p.mapping_case)},
+                      {"reach", retarget::to_string(p.reach)}});
   return {{"ratio", figure.ratio},
           {"target_length_m", figure.target_length},
           {"standard_length_m", figure.standard_length},

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <glm/vec3.hpp>
 
+#include "retarget/character_retarget.h"
 #include "retarget/curve.h"
 #include "retarget/reach_fit.h"
 #include "retarget/vector_curve.h"
@@ -40,8 +41,8 @@ struct MapPoint {
   glm::vec3 source{0.0f};     // stored curve, standard chain-root frame
   glm::vec3 mapped{0.0f};     // target chain-root frame, before the reach
   glm::vec3 target{0.0f};     // after it
-  int mapping_case = 2;       // 0 node, 1 grid line, 2 cell
-  int reach = 0;              // 0 inside, 1 clamped, 2 dropped
+  retarget::MappingCase mapping_case = retarget::MappingCase::Cell;
+  retarget::ReachOutcome reach = retarget::ReachOutcome::Inside;
 };
 
 struct MapFigure {

@@ -154,7 +154,6 @@ MapFigure map_figure(const retarget::VectorCurve& curve, const MapFigureOptions&
   retarget::CharacterRetargetOptions retarget_options;
   retarget_options.ratio = retarget::parse_ratio_method(options.ratio, "--ratio");
   retarget_options.target = target_spec(options);
-  retarget_options.playback = retarget::PlaybackMode::Clamp;
   const auto character = retarget::make_character_retarget(curve, skeleton, *chain, proportions, retarget_options);
   const auto& mapping = character.mapping;
   const auto& reach = character.reach;
@@ -175,16 +174,20 @@ MapFigure map_figure(const retarget::VectorCurve& curve, const MapFigureOptions&
     p.source = retarget::curve_at_local_time(curve, p.time);
     const retarget::MappedPoint mapped = retarget::map_point_traced(mapping, p.source);
     p.mapped = p.target = mapped.position;
-    p.mapping_case = static_cast<int>(mapped.mapping_case);
+    p.mapping_case = mapped.mapping_case;
     if (retarget_options.target.reach == retarget::ReachMode::Drop) {
-      const auto held = retarget::drop_unreachable(curve, mapping, reach, p.time, retarget::PlaybackMode::Clamp);
+      // As a crowd plays it: a closed curve loops (its wrap is behind its start), an open one
+      // ping-pongs.
+      const auto held = retarget::drop_unreachable(curve, mapping, reach, p.time, retarget::PlaybackMode::Auto, p.mapped);
       p.target = held.target;
-      p.reach = held.dropped ? 2 : held.clamped ? 1 : 0;
+      p.reach = held.dropped   ? retarget::ReachOutcome::Dropped
+                : held.clamped ? retarget::ReachOutcome::Clamped
+                               : retarget::ReachOutcome::Inside;
     } else if (retarget::clamp_to_reach(p.target, reach)) {
-      p.reach = 1;
+      p.reach = retarget::ReachOutcome::Clamped;
     }
-    figure.clamped += p.reach == 1 ? 1 : 0;
-    figure.dropped += p.reach == 2 ? 1 : 0;
+    figure.clamped += p.reach == retarget::ReachOutcome::Clamped ? 1 : 0;
+    figure.dropped += p.reach == retarget::ReachOutcome::Dropped ? 1 : 0;
     figure.points.push_back(p);
   }
 
@@ -201,7 +204,6 @@ MapFigure map_figure(const retarget::VectorCurve& curve, const MapFigureOptions&
   }
   for (const float t : grid_crossings(curve, mapping)) {
     const glm::vec3 on_line = retarget::curve_at_local_time(curve, t);
-    // The crossing's chart point snapped onto its grid line, so that it is one, not a rounding off it.
     const auto m = retarget::map_point_traced(mapping, on_line);
     marked.push_back({on_line, m.position, m.mapping_case});
   }
@@ -266,8 +268,8 @@ MapFigure map_figure(const retarget::VectorCurve& curve, const MapFigureOptions&
   if (figure.clamped + figure.dropped > 0) svg.polyline(mapped_line, {"#b39ddb", "none", 1.2, 1.0, "4,3"}, false, 1);
   svg.polyline(target_line, kMapped, false, 1);
   for (std::size_t i = 0; i < figure.points.size(); ++i) {
-    if (figure.points[i].reach == 1) svg.dot(target_line[i], 2.2, kClamped, 1);
-    if (figure.points[i].reach == 2) svg.dot(target_line[i], 2.2, kDropped, 1);
+    if (figure.points[i].reach == retarget::ReachOutcome::Clamped) svg.dot(target_line[i], 2.2, kClamped, 1);
+    if (figure.points[i].reach == retarget::ReachOutcome::Dropped) svg.dot(target_line[i], 2.2, kDropped, 1);
   }
 
   // Case (c) drawn out (Fig. 5c) for the vertex inside a cell that sits most in its middle, so
@@ -285,8 +287,8 @@ MapFigure map_figure(const retarget::VectorCurve& curve, const MapFigureOptions&
       shown = &v;
     }
   }
-  for (const auto& v : curve.vertices) {
-    if (&v != shown) continue;
+  if (shown) {
+    const auto& v = *shown;
     const auto& sg = mapping.source_grid();
     const auto& tg = mapping.target_grid();
     const glm::vec2 sc = retarget::cell_size(sg), tc = retarget::cell_size(tg);
@@ -315,7 +317,6 @@ MapFigure map_figure(const retarget::VectorCurve& curve, const MapFigureOptions&
     const glm::vec2 o1{a1.x + ratio.x * tc.x, b1.y};
     for (const auto& [uv, name] : {std::pair{b1, "B1"}, std::pair{e1, "E1"}, std::pair{o1, "O1"}})
       svg.label(project(dst.point(uv)), name, 11.0, "#c62828", 1);
-    break;
   }
   // Every marked point by its case, on both sides.
   for (const Marked& m : marked) {

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/atomic_file.h"
+#include "retarget/character_retarget.h"
 #include "retarget/float_text.h"
 
 namespace crowd::tools {
@@ -19,17 +20,14 @@ void append_xyz(std::string& line, glm::vec3 p, char separator) {
 }
 
 // The reach outcome and the mapping case of a drive result, as written in the dump.
-const char* reach_name(const gpu::DriveResultGpu& r) {
-  if ((r.flags & CROWD_DRIVE_DROPPED) != 0) return "dropped";
-  return r.clamped ? "clamped" : "inside";
+std::string reach_name(const gpu::DriveResultGpu& r) {
+  return retarget::to_string((r.flags & CROWD_DRIVE_DROPPED) != 0 ? retarget::ReachOutcome::Dropped
+                             : r.clamped                          ? retarget::ReachOutcome::Clamped
+                                                                  : retarget::ReachOutcome::Inside);
 }
 
-const char* case_name(const gpu::DriveResultGpu& r) {
-  switch (r.flags & CROWD_DRIVE_CASE_MASK) {
-    case 0: return "node";
-    case 1: return "line";
-    default: return "cell";
-  }
+std::string case_name(const gpu::DriveResultGpu& r) {
+  return retarget::to_string(static_cast<retarget::MappingCase>(r.flags & CROWD_DRIVE_CASE_MASK));
 }
 
 }  // namespace

@@ -285,8 +285,14 @@ vec3 drop_unreachable(Mapping m, vec4 reach, vec3 axis, float time, vec3 mapped,
     float next = knot_time(uint(k));
     if (abs(next - local) > budget) next = local - direction * budget;
     budget -= abs(next - local);
-    if (within_reach(map_curve_point(m, curve_at_local_time(next)), reach, axis)) {
-      float inside = next, outside = local;
+    float outside = local;
+    for (int s = 1; s <= 8; ++s) {  // retarget/reach_drop.h kDropSubsteps
+      float at = local + (next - local) * (float(s) / 8.0);
+      if (!within_reach(map_curve_point(m, curve_at_local_time(at)), reach, axis)) {
+        outside = at;
+        continue;
+      }
+      float inside = at;
       for (int b = 0; b < 20; ++b) {  // retarget/reach_drop.h kDropBisections
         float middle = 0.5 * (inside + outside);
         if (within_reach(map_curve_point(m, curve_at_local_time(middle)), reach, axis)) inside = middle; else outside = middle;

@@ -155,6 +155,11 @@ TEST(ReachFit, ATemplateFitScalesToEveryScaledCopyOfTheChain) {
 
 // --- drop -----------------------------------------------------------------------------------
 
+DropResult drop(const VectorCurve& curve, const CharacterRetarget& c, float time, PlaybackMode mode) {
+  return drop_unreachable(curve, c.mapping, c.reach, time, mode,
+                          map_point(c.mapping, sample_vector_curve(curve, time, mode)));
+}
+
 // An open stroke along +X through the middle of arm2's reach and out of it, 0.1 m/s.
 VectorCurve outward_stroke() {
   VectorCurve curve;
@@ -174,23 +179,44 @@ TEST(ReachDrop, AnUnreachableTargetHoldsWhereTheCurveLeftTheReach) {
   const float exit_time = 3.0f + 0.15f / 0.1f;  // x = 0.55, the arm's full reach, 1.5 s past the vertex at 0.4
   for (const PlaybackMode mode : {PlaybackMode::Clamp, PlaybackMode::PingPong, PlaybackMode::Loop}) {
     for (const float t : {exit_time + 0.01f, 6.0f, 7.99f}) {
-      const DropResult r = drop_unreachable(curve, c.mapping, c.reach, t, mode);
+      const DropResult r = drop(curve, c, t, mode);
       EXPECT_TRUE(r.dropped) << t;
       EXPECT_FALSE(r.clamped);
       EXPECT_NEAR(r.target.x, 0.55f, 1e-5f) << t;  // the crossing, to the bisection's precision
       EXPECT_NEAR(r.target.y, 0.0f, 1e-6f);
     }
     // Inside, nothing is dropped.
-    const DropResult inside = drop_unreachable(curve, c.mapping, c.reach, 2.0f, mode);
+    const DropResult inside = drop(curve, c, 2.0f, mode);
     EXPECT_FALSE(inside.dropped);
     EXPECT_NEAR(inside.target.x, 0.3f, 1e-6f);
   }
   // A ping-pong's way back (time 8 … 16 plays 0.9 → 0.1): the last reachable point before the
   // turn was the exit on the way out; once back inside (local time 4 at time 12) it is the curve.
-  EXPECT_NEAR(drop_unreachable(curve, c.mapping, c.reach, 9.0f, PlaybackMode::PingPong).target.x, 0.55f, 1e-5f);
-  EXPECT_NEAR(drop_unreachable(curve, c.mapping, c.reach, 12.0f, PlaybackMode::PingPong).target.x, 0.5f, 1e-6f);
+  EXPECT_NEAR(drop(curve, c, 9.0f, PlaybackMode::PingPong).target.x, 0.55f, 1e-5f);
+  EXPECT_NEAR(drop(curve, c, 12.0f, PlaybackMode::PingPong).target.x, 0.5f, 1e-6f);
   // A loop jumps back to the start: held there until the curve leaves the reach again.
-  EXPECT_NEAR(drop_unreachable(curve, c.mapping, c.reach, 8.0f + 1.0f, PlaybackMode::Loop).target.x, 0.2f, 1e-6f);
+  EXPECT_NEAR(drop(curve, c, 8.0f + 1.0f, PlaybackMode::Loop).target.x, 0.2f, 1e-6f);
+}
+
+TEST(ReachDrop, ASegmentThatPassesThroughTheReachBetweenItsEndsIsFound) {
+  // From (−1, 0.3) to (1, 0.3) in 1 s: both ends beyond arm2's 0.55 m, the middle within it.
+  VectorCurve chord;
+  chord.dimension = 2;
+  chord.vertices = {{{-1.0f, 0.3f, 0}, 0.0f, false, 0}, {{1.0f, 0.3f, 0}, 1.0f, false, 1}};
+  chord.end = 1;
+  chord.surface.origin = {0.0f, 0.3f, 0};
+  chord.grid = {2, 2, -1.1f, 1.1f, -0.2f, 0.2f};
+  chord.model = {"arm2", "arm", {0.30f, 0.25f}};
+  const CharacterRetarget c = arm(chord, arm_proportions(1.0f, 1.0f), ReachMode::Drop);
+  // It leaves the 0.55 m shell at x = sqrt(0.55² − 0.3²) ≈ 0.461, at t ≈ 0.730.
+  const float exit_x = std::sqrt(0.55f * 0.55f - 0.09f);
+  for (const PlaybackMode mode : {PlaybackMode::Clamp, PlaybackMode::PingPong}) {
+    const DropResult r = drop(chord, c, 0.9f, mode);
+    EXPECT_TRUE(r.dropped);
+    EXPECT_FALSE(r.clamped);
+    EXPECT_NEAR(r.target.x, exit_x, 1e-5f);
+    EXPECT_NEAR(r.target.y, 0.3f, 1e-6f);
+  }
 }
 
 TEST(ReachDrop, ACurveNeverInReachIsClampedAndAClampedStartHasNothingBehindIt) {
@@ -198,7 +224,7 @@ TEST(ReachDrop, ACurveNeverInReachIsClampedAndAClampedStartHasNothingBehindIt) {
   for (auto& v : far.vertices) v.position.x += 1.0f;  // 1.1 … 1.9 m: never within 0.55
   far.surface.origin.x += 1.0f;
   const CharacterRetarget c = arm(far, arm_proportions(1.0f, 1.0f), ReachMode::Drop);
-  const DropResult r = drop_unreachable(far, c.mapping, c.reach, 4.0f, PlaybackMode::PingPong);
+  const DropResult r = drop(far, c, 4.0f, PlaybackMode::PingPong);
   EXPECT_FALSE(r.dropped);
   EXPECT_TRUE(r.clamped);
   EXPECT_NEAR(glm::length(r.target), 0.55f, 1e-5f);

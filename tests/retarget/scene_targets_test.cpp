@@ -51,7 +51,7 @@ TEST(SceneTargets, NamesAndReachModes) {
 
 TEST(SceneTargets, APlanePatchWithEveryField) {
   const TargetSpec spec = target_of(R"("target": {"kind": "plane", "frame": "world", "center": [1, 1.5, 2],
-      "normal": [0, 0, -2], "up": [0, 1, 0.5], "size": [0.6, 0.4], "cells": [4, 6], "fit_margin": 0.1})");
+      "normal": [0, 0, -2], "up": [0, 1, 0.5], "size": [0.6, 0.4], "cells": [4, 6], "fit_margin": 0.1}, "reach": "fit")");
   EXPECT_EQ(spec.kind, TargetKind::Plane);
   EXPECT_EQ(spec.frame, TargetFrame::World);
   EXPECT_EQ(spec.plane.center, glm::vec3(1, 1.5f, 2));
@@ -95,7 +95,9 @@ TEST(SceneTargets, MistakesAreRefusedWithTheirPlaceAndField) {
   EXPECT_THAT(error(R"("target": {"kind": "sphere", "center": "chain_root", "frame": "world"})"), HasSubstr("\"chain_root\" is each character's own"));
   EXPECT_THAT(error(R"("target": {"kind": "scaled", "frame": "world"})"), HasSubstr("target.frame: a scaled target is in the chain's own frame"));
   EXPECT_THAT(error(R"("target": {"kind": "plane", "cells": [0, 4]})"), HasSubstr("target.cells[0]: expected a cell count in [1, 1024]"));
-  EXPECT_THAT(error(R"("target": {"kind": "plane", "fit_margin": 0.5})"), HasSubstr("target.fit_margin"));
+  EXPECT_THAT(error(R"("target": {"kind": "plane", "fit_margin": 0.5}, "reach": "fit")"), HasSubstr("target.fit_margin"));
+  EXPECT_THAT(error(R"("target": {"kind": "plane", "fit_margin": 0.1})"), HasSubstr("target.fit_margin: applies with \"reach\": \"fit\" only"));
+  EXPECT_THAT(error(R"("target": {"kind": "plane"}, "placement": "rest-effector")"), HasSubstr("characters.kinds[0].placement: places the start of a scaled target"));
   EXPECT_THAT(error(R"("target": "fit-reach", "reach": "clamp")"), HasSubstr("characters.kinds[0].reach: the target \"fit-reach\" fits the reach"));
   EXPECT_THAT(error(R"("reach": "hold")"), HasSubstr("characters.kinds[0].reach: expected \"clamp\", \"drop\" or \"fit\", got \"hold\""));
   EXPECT_THAT(error(R"("placement": "effector")"), HasSubstr("characters.kinds[0].placement: expected \"curve-start\" or \"rest-effector\""));

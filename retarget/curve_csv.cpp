@@ -95,6 +95,33 @@ class CsvReader {
     return where;
   }
 
+  // A comment line (after its '#'): the model lines fill `model`, anything else is free text.
+  void read_comment(const Line& line, std::string_view comment, StandardModel& model, int& model_line,
+                    int& lengths_line) const {
+    comment = trimmed(comment);
+    const std::size_t colon = comment.find(':');
+    if (colon == std::string_view::npos) return;
+    const std::string_view key = trimmed(comment.substr(0, colon));
+    const std::string_view value = trimmed(comment.substr(colon + 1));
+    if (key == "model") {
+      if (model_line) fail(line.number, "model: given twice (first on line " + std::to_string(model_line) + ")");
+      const std::size_t split = value.find(':');
+      if (split == std::string_view::npos || split == 0 || split + 1 == value.size())
+        fail(line.number, "model: expected SKELETON:CHAIN (e.g. \"arm2:arm\"), got " + shown(value));
+      model.skeleton = std::string(trimmed(value.substr(0, split)));
+      model.chain = std::string(trimmed(value.substr(split + 1)));
+      model_line = line.number;
+    } else if (key == "bone_lengths") {
+      if (lengths_line) fail(line.number, "bone_lengths: given twice (first on line " + std::to_string(lengths_line) + ")");
+      for (const std::string_view cell : split_cells(value)) {
+        const float length = read_number(line, cell, "bone_lengths");
+        if (!(length > 0.0f)) fail(line.number, "bone_lengths: expected lengths > 0, got " + float_text(length));
+        model.bone_lengths.push_back(length);
+      }
+      lengths_line = line.number;
+    }
+  }
+
   float read_number(const Line& line, std::string_view cell, std::string_view column) const {
     std::string_view digits = cell;
     if (digits.size() > 1 && digits.front() == '+' && digits[1] != '-') digits.remove_prefix(1);
@@ -123,8 +150,19 @@ RawCurve parse_curve_csv(std::string_view text, const std::string& source, const
   for (const Line& line : split_lines(text))
     if (!trimmed(line.text).empty()) lines.push_back(line);
   const CsvReader reader(source);
+  StandardModel model;
+  int model_line = 0, lengths_line = 0;
+  std::size_t header = 0;
+  for (; header < lines.size() && trimmed(lines[header].text).starts_with('#'); ++header)
+    reader.read_comment(lines[header], trimmed(lines[header].text).substr(1), model, model_line, lengths_line);
+  if (lengths_line && !model_line)
+    reader.fail(lengths_line, "bone_lengths: expected a \"# model: SKELETON:CHAIN\" line to go with them");
+  const int after_comments = header ? lines[header - 1].number + 1 : 1;
+  lines.erase(lines.begin(), lines.begin() + static_cast<std::ptrdiff_t>(header));
   if (lines.empty())
-    throw InputError(source + ":1: expected a header line naming the columns (e.g. \"x,y,t\"), got an empty file");
+    throw InputError(source + ":" + std::to_string(after_comments) +
+                     ": expected a header line naming the columns (e.g. \"x,y,t\"), got " +
+                     (header ? "only comments" : "an empty file"));
 
   const auto columns = reader.read_header(lines.front());
   std::size_t width = 0;
@@ -138,6 +176,7 @@ RawCurve parse_curve_csv(std::string_view text, const std::string& source, const
   RawCurve curve;
   curve.dimension = columns[kZ] ? 3 : 2;
   curve.closed = options.closed;
+  curve.model = std::move(model);
   for (std::size_t r = 1; r < lines.size(); ++r) {
     const Line& line = lines[r];
     const auto cells = split_cells(line.text);
@@ -179,14 +218,41 @@ RawCurve load_curve_csv(const std::filesystem::path& path, const CurveCsvOptions
   return parse_curve_csv(read_text_file(path, "curve file"), path.string(), options);
 }
 
-std::string write_curve_csv(const RawCurve& curve) {
+std::string write_curve_csv(const RawCurve& curve, std::span<const std::string> comments) {
   if (curve.dimension != 2 && curve.dimension != 3)
     throw InputError("curve CSV: dimension: expected 2 or 3, got " + std::to_string(curve.dimension));
   if (curve.times.size() != curve.points.size())
     throw InputError("curve CSV: expected one time per point, got " + std::to_string(curve.times.size()) +
                      " times for " + std::to_string(curve.points.size()) + " points");
+  const auto one_line = [](std::string_view text) { return text.find_first_of("\r\n") == std::string_view::npos; };
+  std::string out;
+  for (const std::string& comment : comments) {
+    if (!one_line(comment)) throw InputError("curve CSV: a comment must be one line");
+    out += "# " + comment + '\n';
+  }
+  const StandardModel& model = curve.model;
+  if (!model.skeleton.empty() || !model.chain.empty()) {
+    if (model.skeleton.empty() || model.chain.empty() || model.skeleton.find(':') != std::string::npos ||
+        !one_line(model.skeleton) || !one_line(model.chain) || trimmed(model.skeleton) != model.skeleton ||
+        trimmed(model.chain) != model.chain)
+      throw InputError("curve CSV: model: expected a skeleton name without ':' and a chain name, one line each, got \"" +
+                       model.skeleton + ':' + model.chain + "\"");
+    out += "# model: " + model.skeleton + ':' + model.chain + '\n';
+    if (!model.bone_lengths.empty()) {
+      out += "# bone_lengths: ";
+      for (std::size_t i = 0; i < model.bone_lengths.size(); ++i) {
+        if (!(model.bone_lengths[i] > 0.0f) || !std::isfinite(model.bone_lengths[i]))
+          throw InputError("curve CSV: model: bone lengths must be finite and > 0");
+        if (i) out += ',';
+        out += float_text(model.bone_lengths[i]);
+      }
+      out += '\n';
+    }
+  } else if (!model.bone_lengths.empty()) {
+    throw InputError("curve CSV: model: bone lengths need a skeleton and chain name");
+  }
   const bool three_d = curve.dimension == 3;
-  std::string out = three_d ? "x,y,z,t\n" : "x,y,t\n";
+  out += three_d ? "x,y,z,t\n" : "x,y,t\n";
   for (std::size_t i = 0; i < curve.points.size(); ++i) {
     const glm::vec3& p = curve.points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(curve.times[i]))

@@ -17,8 +17,9 @@ void add_curve_input_options(CLI::App& command, CurveInputOptions& options) {
       ->capture_default_str();
   command.add_option("--rate", options.rate, "Sample rate in Hz when the CSV has no t column")->capture_default_str();
   command.add_option("--units", options.units, "Metres per CSV unit (e.g. 0.01 for centimetres)")->capture_default_str();
-  command.add_option("--model", options.model, "SKELETON:CHAIN of the standard model the curve was captured on")
-      ->capture_default_str();
+  command.add_option("--model", options.model,
+                     "SKELETON:CHAIN of the standard model the curve was captured on (default: the model the CSV "
+                     "names in its comment lines, else arm2:arm)");
 }
 
 namespace {
@@ -32,19 +33,27 @@ bool ends_meet(const retarget::RawCurve& curve) {
   return glm::distance(p.back(), p.front()) <= 1.5f * median_step;
 }
 
+// The builtin skeleton's chain; `where` names what asked for it in messages.
+retarget::StandardModel builtin_model(const std::string& skeleton_name, const std::string& chain_name,
+                                      const std::string& where) {
+  retarget::StandardModel model;
+  model.skeleton = skeleton_name;
+  model.chain = chain_name;
+  const auto skeleton = retarget::builtin_skeleton(model.skeleton);
+  if (!skeleton)
+    throw retarget::InputError(where + ": no builtin skeleton '" + model.skeleton +
+                               "' to take bone lengths from (give them in a \"# bone_lengths:\" line)");
+  const auto* chain = skeleton->find_chain(model.chain);
+  if (!chain) throw retarget::InputError(where + ": skeleton " + model.skeleton + " has no chain '" + model.chain + "'");
+  model.bone_lengths = skeleton->chain_bone_lengths(*chain);
+  return model;
+}
+
 retarget::StandardModel standard_model(const std::string& spec) {
   const auto colon = spec.find(':');
   if (colon == std::string::npos)
     throw retarget::InputError("--model " + spec + ": expected SKELETON:CHAIN, e.g. arm2:arm");
-  retarget::StandardModel model;
-  model.skeleton = spec.substr(0, colon);
-  model.chain = spec.substr(colon + 1);
-  const auto skeleton = retarget::builtin_skeleton(model.skeleton);
-  if (!skeleton) throw retarget::InputError("--model " + spec + ": no builtin skeleton '" + model.skeleton + "'");
-  const auto* chain = skeleton->find_chain(model.chain);
-  if (!chain) throw retarget::InputError("--model " + spec + ": skeleton " + model.skeleton + " has no chain '" + model.chain + "'");
-  model.bone_lengths = skeleton->chain_bone_lengths(*chain);
-  return model;
+  return builtin_model(spec.substr(0, colon), spec.substr(colon + 1), "--model " + spec);
 }
 
 }  // namespace
@@ -58,6 +67,7 @@ retarget::RawCurve read_curve_input(const CurveInputOptions& options) {
   csv.closed = options.closed == "closed";
   retarget::RawCurve curve = retarget::load_curve_csv(options.path, csv);
   for (auto& p : curve.points) p *= options.units;
+  for (float& length : curve.model.bone_lengths) length *= options.units;
   if (options.closed == "auto") curve.closed = ends_meet(curve);
   // Closed contours are often written with their first sample repeated at the end; a closed
   // RawCurve does not repeat it (retarget/curve.h), or the seam would get a zero-length segment.
@@ -65,7 +75,12 @@ retarget::RawCurve read_curve_input(const CurveInputOptions& options) {
     curve.points.pop_back();
     curve.times.pop_back();
   }
-  curve.model = standard_model(options.model);
+  if (!options.model.empty())
+    curve.model = standard_model(options.model);
+  else if (curve.model.skeleton.empty())
+    curve.model = standard_model("arm2:arm");
+  else if (curve.model.bone_lengths.empty())
+    curve.model = builtin_model(curve.model.skeleton, curve.model.chain, options.path + ": model");
   return curve;
 }
 

@@ -155,6 +155,59 @@ TEST(CurveCsv, WriterRejectsInvalidCurves) {
   EXPECT_THAT([&] { (void)write_curve_csv(curve); }, ThrowsMessage<InputError>(HasSubstr("sample 2: expected finite")));
 }
 
+TEST(CurveCsv, CommentLinesBeforeTheHeaderCarryTheStandardModel) {
+  const RawCurve curve = parse_curve_csv(
+      "# acquired from capture/: 48 frames\r\n#model:  arm2:arm \n# bone_lengths: 0.3, 0.25\n\n# free: text: here\n"
+      "x,y,t\n0,0,0\n1,0,1\n2,1,2\n",
+      "c.csv");
+  EXPECT_EQ(curve.model.skeleton, "arm2");
+  EXPECT_EQ(curve.model.chain, "arm");
+  EXPECT_EQ(curve.model.bone_lengths, (std::vector<float>{0.3f, 0.25f}));
+  EXPECT_EQ(curve.points.size(), 3u);
+  // A model line alone names the model; the lengths are then the caller's to find.
+  const RawCurve named = parse_curve_csv("# model: humanoid:left_arm\nx,y\n0,0\n1,0\n2,1\n", "c.csv");
+  EXPECT_EQ(named.model.chain, "left_arm");
+  EXPECT_TRUE(named.model.bone_lengths.empty());
+  // A '#' after the header is a cell like any other, not a comment.
+  EXPECT_THAT(parse("x,y\n0,0\n# not here\n1,0\n2,0\n"), ThrowsMessage<InputError>(StartsWith("c.csv:3: expected 2 values")));
+}
+
+TEST(CurveCsv, RejectsMalformedModelLinesNamingTheLine) {
+  EXPECT_THAT(parse("# model: arm2\nx,y\n0,0\n1,0\n2,0\n"),
+              ThrowsMessage<InputError>(StartsWith("c.csv:1: model: expected SKELETON:CHAIN")));
+  EXPECT_THAT(parse("# model: :arm\nx,y\n0,0\n1,0\n2,0\n"), ThrowsMessage<InputError>(StartsWith("c.csv:1: model:")));
+  EXPECT_THAT(parse("# model: a:b\n# model: a:b\nx,y\n0,0\n1,0\n2,0\n"),
+              ThrowsMessage<InputError>(StartsWith("c.csv:2: model: given twice (first on line 1)")));
+  EXPECT_THAT(parse("# bone_lengths: 0.3\nx,y\n0,0\n1,0\n2,0\n"),
+              ThrowsMessage<InputError>(StartsWith("c.csv:1: bone_lengths: expected a \"# model: SKELETON:CHAIN\" line")));
+  EXPECT_THAT(parse("# model: a:b\n# bone_lengths: 0.3, 0\nx,y\n0,0\n1,0\n2,0\n"),
+              ThrowsMessage<InputError>(StartsWith("c.csv:2: bone_lengths: expected lengths > 0, got 0")));
+  EXPECT_THAT(parse("# model: a:b\n# bone_lengths: 0.3, x\nx,y\n0,0\n1,0\n2,0\n"),
+              ThrowsMessage<InputError>(StartsWith("c.csv:2: bone_lengths: expected a finite number, got \"x\"")));
+  EXPECT_THAT(parse("# only a comment\n\n"), ThrowsMessage<InputError>(StartsWith("c.csv:2: expected a header line")));
+}
+
+TEST(CurveCsv, WriterRoundTripsTheModelAndComments) {
+  RawCurve curve = test::curve_of(test::square(3, 0.5f), false);
+  curve.model = {"arm2", "arm", {0.3f, 0.25f}};
+  const std::vector<std::string> comments = {"acquired by a test", "second line: with a colon"};
+  const std::string text = write_curve_csv(curve, comments);
+  EXPECT_THAT(text, StartsWith("# acquired by a test\n# second line: with a colon\n# model: arm2:arm\n# bone_lengths: 0.3,0.25\nx,y,t\n"));
+  const RawCurve back = parse_curve_csv(text, "round.csv");
+  EXPECT_EQ(back.model.skeleton, "arm2");
+  EXPECT_EQ(back.model.chain, "arm");
+  EXPECT_EQ(back.model.bone_lengths, curve.model.bone_lengths);
+  EXPECT_EQ(back.points, curve.points);
+  EXPECT_EQ(write_curve_csv(back, comments), text);
+
+  const std::vector<std::string> two_lines = {"one\ntwo"};
+  EXPECT_THAT([&] { (void)write_curve_csv(curve, two_lines); }, ThrowsMessage<InputError>(HasSubstr("a comment must be one line")));
+  curve.model.skeleton = "a:b";
+  EXPECT_THAT([&] { (void)write_curve_csv(curve); }, ThrowsMessage<InputError>(HasSubstr("model: expected a skeleton name without ':'")));
+  curve.model = {"", "", {0.3f}};
+  EXPECT_THAT([&] { (void)write_curve_csv(curve); }, ThrowsMessage<InputError>(HasSubstr("bone lengths need a skeleton")));
+}
+
 TEST(CurveCsv, ReadsTheChromosomeBenchmark) {
   const auto curve = test::chromosome();
   if (!curve) GTEST_SKIP() << "shared data absent: " << test::chromosome_path();

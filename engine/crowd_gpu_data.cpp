@@ -135,6 +135,7 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
       s.radius = joint.radius;
       s.parent = joint.parent;
       s.color_rgba8 = joint.color ? pack_color(*joint.color) : 0u;
+      s.sphere_color_rgba8 = joint.sphere_color ? pack_color(*joint.sphere_color) : 0u;
       s.sphere_radius = skeleton.joint_sphere_radius(static_cast<int>(j));
       s.limit_axis = joint.limit.axis;
       s.limit_kind = limit_kind(joint.limit.kind);

@@ -37,6 +37,13 @@ struct LayoutSpec {
 
 // One kind of character in the mix: a skeleton, how often it is drawn, and which chains the
 // motion drives.
+// A sphere drawn on each driven chain's end effector, so a camera can follow it (the
+// acquisition's capture model, acquire/): linear RGB, and a radius in metres at scale 1.
+struct EffectorMarker {
+  glm::vec3 color{0.1f, 0.85f, 0.2f};
+  float radius = 0.05f;  // larger than the bone it ends (checked), or the bone's end hides it
+};
+
 struct KindSpec {
   std::string name;          // "humanoid", "tentacle-5", ...: in stats and messages
   Skeleton skeleton;         // resolved: a builtin by name, or a file relative to the scene
@@ -46,6 +53,7 @@ struct KindSpec {
                              // YZ plane (x → −x): the other arm; empty: none
   TargetSpec target;         // the target surface the curve is mapped onto, its cells, the
                              // reach mode, step 5 (retarget/target_surface.h)
+  std::optional<EffectorMarker> marker;  // applied to `skeleton`'s driven effector joints
 };
 
 // A per-limb proportion: every bone of the named chains (not the chain root's own offset) is
@@ -173,6 +181,12 @@ Scene parse_scene(std::string_view json_text, const std::filesystem::path& sourc
 Scene load_scene(const std::filesystem::path& path);
 // The scene shipped in the binary under `name` ("default"), or throws InputError.
 Scene builtin_scene(std::string_view name);
+
+// Plays another stored VectorCurve (`crowd render --curve`): it replaces the scene's curve as the
+// file stores it (the scene's "surface" and "grid" refits and its "samples" are dropped with the
+// old curve). InputError for a scene without a motion section, an unreadable or malformed curve,
+// or one without bone lengths.
+void replace_motion_curve(Scene& scene, const std::filesystem::path& curve_path);
 
 // A kind's "target" as `crowd curve map --target` takes it: a name ("scaled", "fit-reach") or the
 // JSON object (scenes/README.md). Errors name `source` and the field.

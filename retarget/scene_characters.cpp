@@ -46,12 +46,22 @@ std::string read_chain(const JsonField& field, const Skeleton& skeleton) {
   return name;
 }
 
+EffectorMarker read_marker(const JsonField& field) {
+  field.expect_object({"color", "radius"});
+  EffectorMarker marker;
+  if (const auto color = field.member("color")) marker.color = color->as_color();
+  if (const auto radius = field.member("radius")) marker.radius = radius->as_positive_float();
+  return marker;
+}
+
 // One entry of "kinds" (or the "skeleton" shorthand): a tentacle with a range of links becomes
 // one kind per link count, sharing the entry's weight evenly.
 void read_kind(const JsonField& field, const fs::path& scene_path, std::vector<KindSpec>& kinds) {
-  field.expect_object({"skeleton", "name", "weight", "chain", "mirror_chain", "links", "target", "reach", "placement"});
+  field.expect_object(
+      {"skeleton", "name", "weight", "chain", "mirror_chain", "links", "target", "reach", "placement", "marker"});
   const JsonField skeleton_field = field.required("skeleton");
   KindSpec kind;
+  if (const auto marker = field.member("marker")) kind.marker = read_marker(*marker);
   kind.weight = field.member("weight") ? field.member("weight")->as_positive_float() : 1.0f;
   kind.target = read_target(field);
   std::vector<Skeleton> skeletons;
@@ -87,6 +97,20 @@ void read_kind(const JsonField& field, const fs::path& scene_path, std::vector<K
     if (const auto mirror = field.member("mirror_chain")) {
       entry.mirror_chain = read_chain(*mirror, skeleton);
       if (entry.mirror_chain == entry.chain) mirror->fail("expected a chain other than the driven one");
+    }
+    if (entry.marker) {
+      if (entry.chain.empty()) field.required("marker").fail("the skeleton has no chain whose effector it could mark");
+      for (const std::string& chain : {entry.chain, entry.mirror_chain}) {
+        if (chain.empty()) continue;
+        Joint& effector = skeleton.joints[static_cast<std::size_t>(skeleton.find_chain(chain)->joints.back())];
+        // The bone's rounded end has the bone's radius: a smaller marker would vanish inside it.
+        if (!(entry.marker->radius > effector.radius))
+          field.required("marker").fail("radius: expected more than the radius of the bone it ends (" +
+                                        number_text(effector.radius) + " m at \"" + effector.name + "\"), got " +
+                                        number_text(entry.marker->radius));
+        effector.sphere_color = entry.marker->color;
+        effector.sphere_radius = entry.marker->radius;
+      }
     }
     entry.skeleton = std::move(skeleton);
     kinds.push_back(std::move(entry));

@@ -253,6 +253,7 @@ void Skeleton::check_proportions(const Proportions& proportions) const {
 }
 
 float Skeleton::joint_sphere_radius(int joint) const {
+  if (const auto radius = joints.at(joint).sphere_radius) return *radius;
   float widest = joints.at(joint).radius;
   for (const Joint& child : joints)
     if (child.parent == joint) widest = std::max(widest, child.radius);

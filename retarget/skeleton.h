@@ -33,6 +33,10 @@ struct Joint {
   float radius = 0.04f;            // radius of the bone that ends at this joint (m), > 0
   std::optional<glm::vec3> color;  // of that bone and of this joint's sphere, linear RGB;
                                    // none: the character's tint
+  // A marker on this joint (a scene kind's "marker" on its driven effectors): the joint's sphere
+  // in its own colour (linear RGB) and radius (m at scale 1, > 0), the bone keeping its colour.
+  std::optional<glm::vec3> sphere_color;
+  std::optional<float> sphere_radius;
   JointLimit limit;                // bounds the bone to this joint's only child; kind None: free
 };
 
@@ -75,9 +79,9 @@ struct Skeleton {
   std::vector<float> chain_bone_lengths(const Chain& chain, const Proportions& proportions = {}) const;
   // Throws InputError unless `proportions` suits this skeleton (see Proportions).
   void check_proportions(const Proportions& proportions) const;
-  // Radius of the sphere drawn at `joint` (a valid index): a little wider than the widest bone
-  // meeting there (the bone ending at it and those starting from it; for the root, its own
-  // radius stands in for the bone it lacks).
+  // Radius of the sphere drawn at `joint` (a valid index): its sphere_radius when it has one,
+  // else a little wider than the widest bone meeting there (the bone ending at it and those
+  // starting from it; for the root, its own radius stands in for the bone it lacks).
   float joint_sphere_radius(int joint) const;
 };
 

@@ -271,7 +271,9 @@ void main() {
                             ? skeleton[first + parent].sphere_radius * bone_scales.values[base + parent]
                             : 0.0;
         bone.sphere_b = joint.sphere_radius * bone_scale;
-        bone.joint_color_rgba8 = joint.color_rgba8 != 0u ? joint.color_rgba8 : joint_tint;
+        bone.joint_color_rgba8 = joint.sphere_color_rgba8 != 0u ? joint.sphere_color_rgba8
+                                 : joint.color_rgba8 != 0u     ? joint.color_rgba8
+                                                               : joint_tint;
         bone.pad0 = 0u;
         capsule_array.capsules[first_capsule + written] = bone;
         ++written;

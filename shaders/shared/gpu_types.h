@@ -99,6 +99,11 @@ struct SkeletonJoint {
   uint lod_bone;                  // 1: the bone ending here is drawn at the coarse level of detail
   int coarse_parent;              // the coarse bone runs from this joint (the nearest ancestor the
                                   // coarse level keeps) to this one
+  uint sphere_color_rgba8;        // 0: the joint's sphere is shaded like its bone; else its own
+                                  // colour (a marker, linear RGBA8)
+  uint pad0;
+  uint pad1;
+  uint pad2;
 };
 
 // One kind of character: where its joints and chains are.

@@ -62,6 +62,40 @@ TEST(SceneKinds, ReadsNamesChainsMirrorChainsAndWeights) {
   EXPECT_EQ(kinds[2].chain, "tentacle");
 }
 
+TEST(SceneKinds, AMarkerColoursAndSizesTheSphereOfEveryDrivenEffector) {
+  const Scene scene = parse_scene(R"({"characters": {"count": 1, "kinds": [
+      {"skeleton": "humanoid", "chain": "left_arm", "mirror_chain": "right_arm",
+       "marker": {"color": [0.1, 0.9, 0.2], "radius": 0.06}},
+      {"skeleton": "arm2", "marker": {}}]}})",
+                                  "s.json");
+  const auto& humanoid = scene.characters.kinds[0];
+  const Skeleton builtin = *builtin_skeleton("humanoid");
+  ASSERT_TRUE(humanoid.marker);
+  EXPECT_EQ(humanoid.marker->color, glm::vec3(0.1f, 0.9f, 0.2f));
+  for (const char* hand : {"left_hand", "right_hand"}) {
+    const Joint& joint = humanoid.skeleton.joints[static_cast<std::size_t>(humanoid.skeleton.find(hand))];
+    ASSERT_TRUE(joint.sphere_color) << hand;
+    EXPECT_EQ(*joint.sphere_color, glm::vec3(0.1f, 0.9f, 0.2f));
+    EXPECT_EQ(humanoid.skeleton.joint_sphere_radius(humanoid.skeleton.find(hand)), 0.06f);
+    EXPECT_EQ(joint.color, builtin.joints[static_cast<std::size_t>(builtin.find(hand))].color) << "the bone keeps its colour";
+  }
+  // Other joints are untouched; the defaults mark arm2's effector.
+  EXPECT_FALSE(humanoid.skeleton.joints[static_cast<std::size_t>(humanoid.skeleton.find("head"))].sphere_color);
+  const auto& arm = scene.characters.kinds[1];
+  const Joint& effector = arm.skeleton.joints.back();
+  ASSERT_TRUE(effector.sphere_radius);
+  EXPECT_EQ(*effector.sphere_radius, EffectorMarker{}.radius);
+}
+
+TEST(SceneKinds, RejectsMarkersThatCouldNotBeSeen) {
+  EXPECT_THAT(scene_error(R"({"characters": {"count": 1, "kinds": [{"skeleton": "arm2", "marker": {"radius": 0.03}}]}})"),
+              HasSubstr("characters.kinds[0].marker: radius: expected more than the radius of the bone it ends (0.035 m at \"effector\"), got 0.03"));
+  EXPECT_THAT(scene_error(R"({"characters": {"count": 1, "kinds": [{"skeleton": "arm2", "marker": {"size": 1}}]}})"),
+              HasSubstr("characters.kinds[0].marker.size: unknown field"));
+  EXPECT_THAT(scene_error(R"({"characters": {"count": 1, "kinds": [{"skeleton": "arm2", "marker": {"color": [2, 0, 0]}}]}})"),
+              HasSubstr("characters.kinds[0].marker.color"));
+}
+
 TEST(SceneKinds, WeightsGiveTheKindsFrequencies) {
   const Scene scene = parse_scene(R"({"seed": 3, "characters": {"count": 20000, "kinds": [
       {"skeleton": "humanoid", "weight": 6}, {"skeleton": "arm2", "weight": 3}, {"skeleton": "tentacle", "weight": 1}]}})",

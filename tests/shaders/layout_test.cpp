@@ -60,7 +60,7 @@ TEST(SharedLayout, MotionUniforms) {
 
 TEST(SharedLayout, SkeletonJoint) {
   expect_layout("SkeletonJoint", sizeof(crowd::gpu::SkeletonJoint),
-                {CROWD_MEMBER(SkeletonJoint, rest_offset), CROWD_MEMBER(SkeletonJoint, radius), CROWD_MEMBER(SkeletonJoint, parent), CROWD_MEMBER(SkeletonJoint, color_rgba8), CROWD_MEMBER(SkeletonJoint, sphere_radius), CROWD_MEMBER(SkeletonJoint, draws_parent_sphere), CROWD_MEMBER(SkeletonJoint, limit_axis), CROWD_MEMBER(SkeletonJoint, limit_kind), CROWD_MEMBER(SkeletonJoint, limit_min), CROWD_MEMBER(SkeletonJoint, limit_max), CROWD_MEMBER(SkeletonJoint, lod_bone), CROWD_MEMBER(SkeletonJoint, coarse_parent)});
+                {CROWD_MEMBER(SkeletonJoint, rest_offset), CROWD_MEMBER(SkeletonJoint, radius), CROWD_MEMBER(SkeletonJoint, parent), CROWD_MEMBER(SkeletonJoint, color_rgba8), CROWD_MEMBER(SkeletonJoint, sphere_radius), CROWD_MEMBER(SkeletonJoint, draws_parent_sphere), CROWD_MEMBER(SkeletonJoint, limit_axis), CROWD_MEMBER(SkeletonJoint, limit_kind), CROWD_MEMBER(SkeletonJoint, limit_min), CROWD_MEMBER(SkeletonJoint, limit_max), CROWD_MEMBER(SkeletonJoint, lod_bone), CROWD_MEMBER(SkeletonJoint, coarse_parent), CROWD_MEMBER(SkeletonJoint, sphere_color_rgba8), CROWD_MEMBER(SkeletonJoint, pad0), CROWD_MEMBER(SkeletonJoint, pad1), CROWD_MEMBER(SkeletonJoint, pad2)});
 }
 
 TEST(SharedLayout, KindGpu) {

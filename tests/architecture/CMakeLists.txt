@@ -1,3 +1,3 @@
-# DESIGN.md's rule of the house: retarget/ is the method, free of Vulkan, GLFW and engine/.
-add_test(NAME architecture.retarget_is_vulkan_free
+# DESIGN.md's rules of the house: who may include whom (Vulkan, GLFW, ImGui, OpenCV, the rooms).
+add_test(NAME architecture.include_rules
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/check_includes.sh" "${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,70 @@
+#include "acquire/foreground.h"
+
+#include <algorithm>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/background_segm.hpp>
+
+#include "retarget/input_error.h"
+
+namespace crowd::acquire {
+namespace {
+
+// Shadow pixels come out of both subtractors as 127, foreground as 255.
+constexpr double kShadowLevel = 127.0;
+
+cv::Ptr<cv::BackgroundSubtractor> make_subtractor(const ForegroundOptions& options, int history) {
+  if (options.subtractor == Subtractor::Knn) {
+    auto knn = cv::createBackgroundSubtractorKNN(history, options.knn_distance, options.remove_shadows);
+    return knn;
+  }
+  auto mog2 = cv::createBackgroundSubtractorMOG2(history, options.variance_threshold, options.remove_shadows);
+  mog2->setBackgroundRatio(options.background_ratio);
+  return mog2;
+}
+
+cv::Mat cleaned(const cv::Mat& raw, const ForegroundOptions& options) {
+  cv::Mat mask;
+  // Shadows (127) fall below the threshold, foreground (255) stays.
+  cv::threshold(raw, mask, kShadowLevel, 255.0, cv::THRESH_BINARY);
+  const auto disc = [](int radius) {
+    return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1));
+  };
+  if (options.open_radius > 0) cv::morphologyEx(mask, mask, cv::MORPH_OPEN, disc(options.open_radius));
+  if (options.close_radius > 0) cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, disc(options.close_radius));
+  return mask;
+}
+
+}  // namespace
+
+std::vector<cv::Mat> foreground_masks(const FrameSequence& sequence, const std::optional<cv::Mat>& background,
+                                      const ForegroundOptions& options, const std::string& background_name) {
+  check_frame_sequence(sequence);
+  const int frames = static_cast<int>(sequence.frames.size());
+  cv::Mat raw;
+  cv::Ptr<cv::BackgroundSubtractor> model;
+  if (background) {
+    if (background->size() != sequence.frames.front().size() || background->type() != CV_8UC3)
+      throw retarget::InputError(background_name + ": the background is " + std::to_string(background->cols) + "x" +
+                                 std::to_string(background->rows) + ", expected an 8-bit colour image the size of the frames (" +
+                                 std::to_string(sequence.width()) + "x" + std::to_string(sequence.height()) + ")");
+    model = make_subtractor(options, 1);
+    // Learning rate 1: the model becomes this one frame.
+    model->apply(*background, raw, 1.0);
+  } else {
+    // History of the whole sequence, so every frame weighs alike (an automatic learning rate of
+    // 1 / frames once the history is full).
+    model = make_subtractor(options, std::max(frames, 2));
+    for (int pass = 0; pass < std::max(options.learning_passes, 1); ++pass)
+      for (const cv::Mat& frame : sequence.frames) model->apply(frame, raw, -1.0);
+  }
+  std::vector<cv::Mat> masks;
+  masks.reserve(sequence.frames.size());
+  for (const cv::Mat& frame : sequence.frames) {
+    model->apply(frame, raw, 0.0);
+    masks.push_back(cleaned(raw, options));
+  }
+  return masks;
+}
+
+}  // namespace crowd::acquire

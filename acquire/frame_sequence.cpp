@@ -1,0 +1,149 @@
+#include "acquire/frame_sequence.h"
+
+#include <algorithm>
+#include <cctype>
+#include <optional>
+#include <system_error>
+#include <utility>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "retarget/input_error.h"
+
+namespace crowd::acquire {
+namespace {
+
+namespace fs = std::filesystem;
+using retarget::InputError;
+
+bool is_image_name(const fs::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".png" || extension == ".jpg" || extension == ".jpeg" || extension == ".bmp";
+}
+
+// The last run of digits in the file's stem, if any (and small enough to be a frame number).
+std::optional<int> number_in_name(const fs::path& path) {
+  const std::string stem = path.stem().string();
+  std::size_t end = stem.size();
+  while (end > 0 && !std::isdigit(static_cast<unsigned char>(stem[end - 1]))) --end;
+  std::size_t begin = end;
+  while (begin > 0 && std::isdigit(static_cast<unsigned char>(stem[begin - 1]))) --begin;
+  if (begin == end || end - begin > 9) return std::nullopt;
+  return std::stoi(stem.substr(begin, end - begin));
+}
+
+std::string size_text(const cv::Mat& image) { return std::to_string(image.cols) + "x" + std::to_string(image.rows); }
+
+FrameSequence read_folder(const fs::path& folder, std::size_t limit) {
+  std::vector<fs::path> files;
+  std::error_code error;
+  for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error))
+    if (is_image_name(it->path()) && it->is_regular_file()) files.push_back(it->path());
+  if (error) throw InputError(folder.string() + ": cannot list the folder: " + error.message());
+  if (files.empty())
+    throw InputError(folder.string() + ": expected frames (.png, .jpg, .jpeg or .bmp files), found none");
+
+  std::vector<std::pair<int, fs::path>> numbered;
+  const bool all_numbered = std::all_of(files.begin(), files.end(), [](const fs::path& p) { return number_in_name(p).has_value(); });
+  std::sort(files.begin(), files.end());
+  for (std::size_t i = 0; i < files.size(); ++i)
+    numbered.emplace_back(all_numbered ? *number_in_name(files[i]) : static_cast<int>(i), files[i]);
+  std::stable_sort(numbered.begin(), numbered.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t i = 1; i < numbered.size(); ++i)
+    if (numbered[i].first == numbered[i - 1].first)
+      throw InputError(numbered[i].second.string() + ": frame number " + std::to_string(numbered[i].first) +
+                       " is also " + numbered[i - 1].second.filename().string() + "'s; expected one file per frame");
+
+  FrameSequence sequence;
+  sequence.source = folder.string();
+  for (const auto& [number, path] : numbered) {
+    if (sequence.frames.size() == limit) break;
+    sequence.frames.push_back(read_image(path, "frame"));
+    sequence.numbers.push_back(number);
+    sequence.names.push_back(path.string());
+  }
+  check_frame_sequence(sequence);
+  return sequence;
+}
+
+FrameSequence read_video(const fs::path& video, std::size_t limit) {
+  cv::VideoCapture capture;
+  try {
+    capture.open(video.string());
+  } catch (const cv::Exception&) {
+  }
+  if (!capture.isOpened())
+    throw InputError(video.string() + ": cannot read it as a video (no decoder recognises it), nor is it a folder of frames");
+  FrameSequence sequence;
+  sequence.source = video.string();
+  cv::Mat frame;
+  while (sequence.frames.size() < limit) {
+    bool read = false;
+    try {
+      read = capture.read(frame);
+    } catch (const cv::Exception& e) {
+      throw InputError(video.string() + ": frame " + std::to_string(sequence.frames.size()) + " does not decode: " + e.what());
+    }
+    if (!read || frame.empty()) break;
+    if (frame.type() != CV_8UC3)
+      throw InputError(video.string() + ": frame " + std::to_string(sequence.frames.size()) +
+                       ": expected 8-bit colour frames");
+    sequence.frames.push_back(frame.clone());
+    sequence.numbers.push_back(static_cast<int>(sequence.numbers.size()));
+    sequence.names.push_back(video.string() + " frame " + std::to_string(sequence.numbers.back()));
+  }
+  if (sequence.frames.empty()) throw InputError(video.string() + ": the video holds no frame that decodes");
+  check_frame_sequence(sequence);
+  return sequence;
+}
+
+}  // namespace
+
+cv::Mat read_image(const fs::path& path, const std::string& what) {
+  std::error_code error;
+  if (!fs::is_regular_file(path, error)) throw InputError(path.string() + ": " + what + ": no such file");
+  cv::Mat image;
+  try {
+    image = cv::imread(path.string(), cv::IMREAD_COLOR);
+  } catch (const cv::Exception&) {
+  }
+  if (image.empty()) throw InputError(path.string() + ": " + what + ": not an image that decodes (PNG, JPEG or BMP)");
+  return image;
+}
+
+void check_frame_sequence(const FrameSequence& sequence) {
+  if (sequence.frames.empty()) throw InputError(sequence.source + ": expected at least one frame");
+  if (sequence.numbers.size() != sequence.frames.size() || sequence.names.size() != sequence.frames.size())
+    throw InputError(sequence.source + ": expected a number and a name for every frame");
+  const cv::Mat& first = sequence.frames.front();
+  for (std::size_t i = 0; i < sequence.frames.size(); ++i) {
+    const cv::Mat& frame = sequence.frames[i];
+    if (frame.type() != CV_8UC3) throw InputError(sequence.names[i] + ": expected an 8-bit colour frame");
+    if (frame.size() != first.size())
+      throw InputError(sequence.names[i] + ": the frame is " + size_text(frame) + ", expected " + size_text(first) +
+                       " like " + sequence.names.front() + " (every frame of a sequence has one size)");
+    if (i > 0 && !(sequence.numbers[i] > sequence.numbers[i - 1]))
+      throw InputError(sequence.names[i] + ": frame numbers must increase");
+  }
+}
+
+namespace {
+
+FrameSequence read_frames(const fs::path& input, std::size_t limit) {
+  std::error_code error;
+  const auto status = fs::status(input, error);
+  if (error || !fs::exists(status)) throw InputError(input.string() + ": no such folder or video");
+  if (fs::is_directory(status)) return read_folder(input, limit);
+  if (!fs::is_regular_file(status)) throw InputError(input.string() + ": expected a folder of frames or a video file");
+  return read_video(input, limit);
+}
+
+}  // namespace
+
+FrameSequence read_frame_sequence(const fs::path& input) { return read_frames(input, static_cast<std::size_t>(-1)); }
+FrameSequence read_first_frame(const fs::path& input) { return read_frames(input, 1); }
+
+}  // namespace crowd::acquire

@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer("Run `crowd COMMAND --help` for a command's options. Scene format: scenes/README.md.");
   const std::vector<Command> commands = {add_render_command(app), add_view_command(app), add_bench_command(app),
-                                         add_curve_command(app), add_info_command(app)};
+                                         add_curve_command(app), add_acquire_command(app),
+                                         add_info_command(app)};
 
   try {
     app.parse(argc, argv);

@@ -1,6 +1,7 @@
 #include "tools/frame_range.h"
 
 #include <charconv>
+#include <cmath>
 #include <optional>
 #include <string_view>
 
@@ -39,6 +40,25 @@ std::pair<int, int> parse_pair(const std::string& text, const std::string& optio
   const auto b = x == std::string::npos ? std::nullopt : parse_int(std::string_view(text).substr(x + 1));
   if (!a || !b) throw retarget::InputError(option + " " + text + ": expected " + expected);
   return {*a, *b};
+}
+
+std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& option,
+                                  const std::string& expected) {
+  std::vector<double> values;
+  std::string_view rest = text;
+  while (true) {
+    const auto comma = rest.find(',');
+    const std::string_view cell = rest.substr(0, comma);
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
+    if (cell.empty() || error != std::errc() || end != cell.data() + cell.size() || !std::isfinite(value))
+      throw retarget::InputError(option + " " + text + ": expected " + expected);
+    values.push_back(value);
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  if (values.size() != count) throw retarget::InputError(option + " " + text + ": expected " + expected);
+  return values;
 }
 
 ImageSize parse_image_size(const std::string& text, const std::string& option) {

@@ -1,7 +1,9 @@
-// Command-line values with a shape: "--frames A-B", "--size WxH" and other "AxB" pairs.
+// Command-line values with a shape: "--frames A-B", "--size WxH", other "AxB" pairs and lists of
+// numbers such as "X,Y,Z".
 #pragma once
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace crowd::tools {
 
@@ -24,5 +26,10 @@ ImageSize parse_image_size(const std::string& text, const std::string& option);
 // Two integers written "AxB" (e.g. grid cells "6x8"). Throws retarget::InputError naming
 // `option` and saying `expected` (e.g. "ROWSxCOLUMNS, e.g. 6x8") when it is not.
 std::pair<int, int> parse_pair(const std::string& text, const std::string& option, const std::string& expected);
+
+// `count` finite numbers separated by commas (e.g. a position "0.3,1.4,1.5"). Throws
+// retarget::InputError naming `option` and saying `expected` when it is not.
+std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& option,
+                                  const std::string& expected);
 
 }  // namespace crowd::tools

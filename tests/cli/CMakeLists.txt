@@ -6,6 +6,7 @@ set(CROWD_CLI_CASES
   dump_poses_jsonl dump_poses_csv wall_writing_dump unknown_skeleton bad_distribution missing_curve malformed_curve
   zero_count video_without_ffmpeg video_with_ffmpeg bench_smoke
   curve_vectorize curve_metrics curve_figures curve_bad_input
+  acquire_capture acquire_drawing acquire_bad_input
   view_bad_input view_no_display view_screenshot view_record_script)
 foreach(name IN LISTS CROWD_CLI_CASES)
   add_test(NAME cli.${name}

@@ -393,6 +393,114 @@ PY
     expect_in stderr "--cells 4by6: expected ROWSxCOLUMNS"; expect_nothing_written map.svg
     expect_status "$(run curve vectorize missing.csv)" 2
     expect_in stderr "missing.csv" ;;
+  acquire_capture)
+    # The README's three commands, then the stored curve played on another scene.
+    capture="$source/scenes/capture_arm.json"
+    expect_status "$(run render "$capture" -o capture --size 640x360 --dump-poses poses.jsonl --validate)" 0
+    expect_status "$(run acquire capture -o raw.csv --scene "$capture" --preview track)" 0
+    expect_in stdout "48 matched, 0 bridged, 0 not tracked"
+    [[ $(ls track | grep -c '^track_000[0-4][0-9].png$') -eq 48 ]] || fail "expected 48 annotated frames in track/"
+    head -4 raw.csv | grep -qx '# model: arm2:arm' || fail "raw.csv names no model"
+    grep -qx '# bone_lengths: 0.3,0.25' raw.csv || fail "raw.csv records no bone lengths"
+    python3 - raw.csv poses.jsonl <<'PY' || fail "the acquired curve is not the effector's path"
+import json, math, sys
+rows = [l.strip().split(",") for l in open(sys.argv[1]) if not l.startswith("#")]
+assert rows[0] == ["x", "y", "t"], rows[0]
+got = [(float(x), float(y), float(t)) for x, y, t in rows[1:]]
+truth = []
+for line in open(sys.argv[2]):
+    j = json.loads(line)["joints"]
+    truth.append((j[2][0] - j[0][0], j[2][1] - j[0][1]))
+assert len(got) == len(truth) == 48, (len(got), len(truth))
+rmse = math.sqrt(sum((g[0] - t[0]) ** 2 + (g[1] - t[1]) ** 2 for g, t in zip(got, truth)) / 48)
+assert rmse <= 0.01 * 0.55, rmse  # 1% of the arm's reach, at half the scene's resolution
+assert abs(got[1][2] - 1 / 30) < 1e-6, got[1]
+PY
+    # vectorize needs nothing but the CSV: the model comes with it.
+    expect_status "$(run curve vectorize raw.csv -o eight.json)" 0
+    expect_in stdout "(closed, 48 samples)"
+    python3 -c 'import json; m=json.load(open("eight.json"))["model"]; assert m=={"skeleton":"arm2","chain":"arm","bone_lengths":[0.3,0.25]}, m' \
+      || fail "the stored curve lost the capture model"
+    expect_status "$(run curve plot raw.csv --reference "$source/scenes/curves/figure_eight.json" -o acquired.svg)" 0
+    expect_in acquired.svg "reference: figure_eight.json"
+    expect_status "$(run render "$source/scenes/paper_arms.json" --curve eight.json -o played --frames 0-2 --size 320x180 --validate)" 0
+    python3 -c 'import json,sys; s=json.load(open("played/stats.json")); assert s["curve"]=="eight.json" and s["summary"]["missed_targets"]==0, s["curve"]' \
+      || fail "crowd render --curve did not play the acquired curve" ;;
+  acquire_drawing)
+    # A house drawn in black on white, with a speck: a PNG written with nothing but the standard library.
+    python3 - drawing.png blank.png <<'PY' || fail "could not write the drawings"
+import struct, sys, zlib
+def png(path, pixels, w, h):
+    raw = b"".join(b"\0" + bytes(pixels[y * w:(y + 1) * w]) for y in range(h))
+    chunk = lambda t, d: struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xffffffff)
+    open(path, "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 0, 0, 0, 0))
+                           + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+w, h = 200, 150
+ink = [245] * (w * h)
+def dot(x, y):
+    for dy in range(-2, 3):
+        for dx in range(-2, 3):
+            ink[(y + dy) * w + x + dx] = 20
+corners = [(30, 130), (30, 70), (100, 20), (170, 70), (170, 130), (60, 130)]
+for (x0, y0), (x1, y1) in zip(corners, corners[1:]):
+    n = max(abs(x1 - x0), abs(y1 - y0))
+    for i in range(n + 1):
+        dot(round(x0 + (x1 - x0) * i / n), round(y0 + (y1 - y0) * i / n))
+ink[10 * w + 190] = 20
+png(sys.argv[1], ink, w, h)
+png(sys.argv[2], [245] * (w * h), w, h)
+PY
+    expect_status "$(run acquire --image drawing.png -o drawn.csv --pixel-size 0.002 --samples 40)" 0
+    expect_in stdout "open stroke"; expect_in stdout "1 smaller mark(s) left out"
+    python3 - drawn.csv <<'PY' || fail "the drawn house"
+import sys
+rows = [l.strip().split(",") for l in open(sys.argv[1]) if not l.startswith("#")][1:]
+pts = [(float(r[0]), float(r[1])) for r in rows]
+assert len(pts) == 40, len(pts)
+# Pixel (u, v) -> ((u - 99.5) * 0.002, (74.5 - v) * 0.002): the stroke starts at (30, 130), ends at (60, 130).
+assert abs(pts[0][0] + 0.139) < 0.008 and abs(pts[0][1] + 0.111) < 0.008, pts[0]
+assert abs(pts[-1][0] + 0.079) < 0.008 and abs(pts[-1][1] + 0.111) < 0.008, pts[-1]
+assert max(p[1] for p in pts) > 0.10, "the roof's apex (v = 20) is missing"
+PY
+    expect_status "$(run curve vectorize drawn.csv -o drawn.json)" 0
+    expect_status "$(run acquire --image blank.png -o none.csv)" 2
+    expect_in stderr "blank.png: no curve"; expect_nothing_written none.csv ;;
+  acquire_bad_input)
+    capture="$source/scenes/capture_arm.json"
+    # One frame: nothing moves.
+    expect_status "$(run render "$capture" -o still --frames 0-0 --size 320x180)" 0
+    expect_status "$(run acquire still -o raw.csv --scene "$capture" --preview track)" 2
+    expect_in stderr "still: nothing moves in its 1 frame"
+    expect_nothing_written raw.csv; expect_nothing_written track
+    # Frames of two sizes.
+    expect_status "$(run render "$capture" -o sizes --frames 0-1 --size 320x180)" 0
+    expect_status "$(run render "$capture" -o sizes --frames 2-2 --size 480x270)" 0
+    expect_status "$(run acquire sizes -o raw.csv --scene "$capture")" 2
+    expect_in stderr "frame_00002.png: the frame is 480x270, expected 320x180"; expect_nothing_written raw.csv
+    # Not a video, and nothing at all.
+    printf 'not a video' > clip.mp4
+    expect_status "$(run acquire clip.mp4 -o raw.csv --scene "$capture")" 2
+    expect_in stderr "clip.mp4: cannot read it as a video"; expect_nothing_written raw.csv
+    expect_status "$(run acquire missing -o raw.csv --scene "$capture")" 2
+    expect_in stderr "missing: no such folder or video"; expect_nothing_written raw.csv
+    # Options: no camera without a scene, a malformed colour, both INPUT and --image.
+    expect_status "$(run acquire sizes -o raw.csv)" 2
+    expect_in stderr "without --scene, give --camera-position"
+    expect_status "$(run acquire sizes -o raw.csv --scene "$capture" --marker-color 1,2)" 2
+    expect_in stderr "--marker-color 1,2: expected R,G,B"
+    expect_status "$(run acquire sizes --image x.png -o raw.csv)" 2
+    expect_in stderr "INPUT and --image: give one of them"
+    expect_status "$(run acquire sizes -o raw.csv --scene "$capture" --character 3)" 2
+    expect_in stderr "--character 3"
+    expect_nothing_written raw.csv
+    # A marker colour nothing has: nothing written, and the message says what to check.
+    expect_status "$(run render "$capture" -o few --frames 0-5 --size 320x180)" 0
+    expect_status "$(run acquire few -o raw.csv --scene "$capture" --marker-color 200,30,200)" 2
+    expect_in stderr "none has the marker's colour"; expect_nothing_written raw.csv
+    # A lost track still leaves the annotated frames that show why (and no curve).
+    expect_status "$(run acquire few -o raw.csv --scene "$capture" --gate 0.000001 --max-missed 1 --preview lost)" 2
+    expect_in stderr "the track was lost"; expect_nothing_written raw.csv
+    [[ -s lost/track_00000.png ]] || fail "the preview of a lost track was not kept" ;;
   view_bad_input)
     expect_status "$(run view --help)" 0; expect_in stdout "--present-mode"; expect_in stdout "--script"
     expect_in stdout "--screenshot"; expect_in stdout "--record-to"

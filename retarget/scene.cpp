@@ -165,4 +165,20 @@ Scene builtin_scene(std::string_view name) {
                    "\"; builtin scenes: " + scene_detail::joined(builtin_scene_names()));
 }
 
+void replace_motion_curve(Scene& scene, const std::filesystem::path& curve_path) {
+  const std::string source = curve_path.string();
+  if (!scene.motion.enabled)
+    throw InputError("--curve " + source + ": the scene has no motion section to play a curve with");
+  if (curve_path.extension() != ".json")
+    throw InputError("--curve " + source + ": expected a stored VectorCurve (.json); make one from samples with "
+                     "`crowd curve vectorize SAMPLES.csv -o CURVE.json`");
+  VectorCurve curve = parse_vector_curve_json(read_text_file(curve_path, "curve file"), source);
+  if (curve.model.bone_lengths.empty())
+    throw InputError(source + ": the curve has no standard model (model.bone_lengths) to scale characters by");
+  scene.motion.curve = std::move(curve);
+  scene.motion.curve_source = source;
+  scene.motion.samples.reset();
+  scene.motion.samples_source.clear();
+}
+
 }  // namespace crowd::retarget

@@ -1,4 +1,4 @@
-// `crowd render [SCENE] [-o DIR] [--frames A-B] [--size WxH] [--dump-poses FILE] [--video FILE]`:
+// `crowd render [SCENE] [-o DIR] [--frames A-B] [--size WxH] [--curve CURVE] [--dump-poses FILE] [--video FILE]`:
 // renders a scene offscreen into numbered PNG frames plus stats.json (per frame: GPU compute and
 // render time, characters drawn, effector errors, clamped targets), optionally a pose dump and a
 // video, and prints a one-paragraph summary.
@@ -46,6 +46,7 @@ struct RenderOptions {
   std::optional<int> characters;
   std::string dump_poses;
   std::string video;
+  std::string curve;  // empty: the scene's
   GpuOptions gpu;
 };
 
@@ -63,6 +64,7 @@ std::string frame_file_name(int frame) {
 
 retarget::Scene load_and_override(const RenderOptions& options) {
   retarget::Scene scene = options.scene.empty() ? retarget::builtin_scene("default") : retarget::load_scene(options.scene);
+  if (!options.curve.empty()) retarget::replace_motion_curve(scene, options.curve);
   if (!options.frames.empty()) {
     const auto range = parse_frame_range(options.frames, "--frames");
     scene.render.first_frame = range.first;
@@ -300,6 +302,8 @@ Command add_render_command(CLI::App& app) {
   command->add_option("--dump-poses", options->dump_poses,
                       "Write every character's joint positions and targets per frame (FILE.csv: CSV, else JSON lines; "
                       "docs/pose_dump.md)");
+  command->add_option("--curve", options->curve,
+                      "Play this stored VectorCurve (.json, from crowd curve vectorize) instead of the scene's");
   command->add_option("--video", options->video,
                       "Also encode the frames into a video with ffmpeg (e.g. crowd.mp4; a bare name goes into the "
                       "output folder)");

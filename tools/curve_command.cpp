@@ -19,7 +19,9 @@
 
 #include "engine/atomic_file.h"
 #include "retarget/dominant_point_metrics.h"
+#include "retarget/curve_csv.h"
 #include "retarget/input_error.h"
+#include "retarget/text_file.h"
 #include "retarget/vector_curve_builder.h"
 #include "tools/commands.h"
 #include "tools/curve_figures.h"
@@ -219,13 +221,31 @@ int run_metrics(const MetricsCli& cli) {
 struct PlotCli {
   VectorizeCli vectorize;
   std::string output;
+  std::string reference;
 };
+
+// A stored VectorCurve's polyline, or a CSV's samples (in metres, as they are).
+ReferenceCurve read_reference(const std::string& path) {
+  ReferenceCurve reference;
+  reference.name = std::filesystem::path(path).filename().string();
+  if (path.ends_with(".json")) {
+    const auto curve = retarget::parse_vector_curve_json(retarget::read_text_file(path, "reference curve"), path);
+    for (const auto& v : curve.vertices) reference.points.push_back(v.position);
+    reference.closed = curve.closed;
+  } else if (path.ends_with(".csv")) {
+    reference.points = retarget::load_curve_csv(path).points;
+  } else {
+    throw retarget::InputError("--reference " + path + ": expected a VectorCurve (.json) or curve samples (.csv)");
+  }
+  return reference;
+}
 
 int run_plot(const PlotCli& cli) {
   const auto raw = read_curve_input(cli.vectorize.input);
   const auto built = retarget::build_vector_curve(raw, vector_curve_options(cli.vectorize, raw));
   const std::string name = std::filesystem::path(cli.vectorize.input.path).filename().string();
-  engine::write_file_atomically(cli.output, curve_figure(raw, built, name));
+  const ReferenceCurve reference = cli.reference.empty() ? ReferenceCurve{} : read_reference(cli.reference);
+  engine::write_file_atomically(cli.output, curve_figure(raw, built, name, reference));
   std::printf("wrote %s\n", cli.output.c_str());
   return kExitSuccess;
 }
@@ -323,6 +343,9 @@ Command add_curve_command(CLI::App& app) {
   auto* plot = curve->add_subcommand("plot", "SVG of the samples, cusps and vectorized polyline");
   add_vectorize_options(*plot, plot_cli->vectorize);
   plot->add_option("-o,--output", plot_cli->output, "SVG file to write")->required();
+  plot->add_option("--reference", plot_cli->reference,
+                   "Also draw this curve (a VectorCurve .json or samples .csv), e.g. the one that drove a captured "
+                   "motion, and give the samples' RMS distance to it");
 
   auto map_cli = std::make_shared<MapCli>();
   auto* map = curve->add_subcommand(

@@ -18,8 +18,17 @@ namespace crowd::tools {
 // The paper's Figs. 2, 3 and 6: raw samples, cusps (turning points marked apart), the tangent
 // lines the fit drew (Fig. 3), the vectorized polyline, start and end. 3D curves are drawn in
 // their motion surface's chart (u, v); axes in metres.
+// `reference`, when it has points, is drawn under them (dashed): the curve the samples were
+// meant to follow, such as the curve that drove a captured motion; the title then gives the
+// samples' RMS distance to it.
+struct ReferenceCurve {
+  std::string name;
+  std::vector<glm::vec3> points;  // same frame as the samples
+  bool closed = false;
+};
+
 std::string curve_figure(const retarget::RawCurve& raw, const retarget::BuiltVectorCurve& built,
-                         const std::string& title);
+                         const std::string& title, const ReferenceCurve& reference = {});
 
 struct MapFigureOptions {
   std::string skeleton = "arm2";      // builtin name or a skeleton .json file

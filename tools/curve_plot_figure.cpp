@@ -1,11 +1,14 @@
 // `crowd curve plot`: the raw samples, the cusps, the tangent lines of the fit and the
 // vectorized polyline (the paper's Figs. 2, 3 and 6).
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
 
+#include "retarget/segment_distance.h"
 #include "tools/curve_figures.h"
 #include "tools/figure_support.h"
 
@@ -20,7 +23,7 @@ std::vector<int> sorted_indices(std::vector<int> indices) {
 }
 
 std::string curve_figure(const retarget::RawCurve& raw, const retarget::BuiltVectorCurve& built,
-                         const std::string& title) {
+                         const std::string& title, const ReferenceCurve& reference) {
   // 3D curves are flattened into their motion surface's chart; 2D curves are drawn as they are.
   const auto& surface = built.curve.surface;
   const bool flat = raw.dimension == 2;
@@ -37,6 +40,21 @@ std::string curve_figure(const retarget::RawCurve& raw, const retarget::BuiltVec
   }
   std::vector<glm::dvec2> polyline;
   for (const auto& v : built.curve.vertices) polyline.push_back(at(v.position));
+  std::vector<glm::dvec2> reference_line;
+  for (const auto& p : reference.points) {
+    reference_line.push_back(at(p));
+    bounds.add(reference_line.back());
+  }
+  // RMS distance of the samples to the reference polyline (in 3D, not in the chart).
+  double squares = 0.0;
+  const std::size_t segments = reference.points.size() < 2 ? 0 : reference.points.size() - (reference.closed ? 0 : 1);
+  for (const auto& p : raw.points) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < segments; ++i)
+      nearest = std::min(nearest, retarget::distance_to_segment(p, reference.points[i],
+                                                                reference.points[(i + 1) % reference.points.size()]));
+    squares += nearest * nearest;
+  }
 
   const SvgAxes axes = flat ? SvgAxes{true, "x (m)", "y (m)"}
                             : SvgAxes{true, "u (m, on the " + retarget::to_string(surface.kind) + ")", "v (m)"};
@@ -45,6 +63,7 @@ std::string curve_figure(const retarget::RawCurve& raw, const retarget::BuiltVec
   svg.title(title + ": " + std::to_string(raw.points.size()) + " samples, " + std::to_string(vec.cusps.cusps.size()) +
             " cusps, " + std::to_string(vec.vertices.size()) + " vertices (" + built.curve.parameters.cusp_method +
             ", " + built.curve.parameters.fit_method + ", D = " + format("%.3g", built.curve.parameters.distance) + " m)");
+  if (!reference_line.empty()) svg.polyline(reference_line, kReference, reference.closed);
   svg.polyline(samples, kSamples, raw.closed);
   for (const auto& s : samples) svg.dot(s, 1.8, kSampleDots);
 
@@ -72,7 +91,11 @@ std::string curve_figure(const retarget::RawCurve& raw, const retarget::BuiltVec
   svg.dot(at(raw.points[static_cast<std::size_t>(vec.playback.start())]), 5.0, kStart);
   svg.label(at(raw.points[static_cast<std::size_t>(vec.playback.start())]), "start");
   if (!raw.closed) svg.label(at(raw.points[static_cast<std::size_t>(vec.playback.end())]), "end");
-  svg.legend("samples", kSamples);
+  if (!reference_line.empty()) svg.legend("reference: " + reference.name, kReference);
+  svg.legend(segments == 0 ? std::string("samples")
+                           : "samples, " + format("%.3g", 1000.0 * std::sqrt(squares / static_cast<double>(raw.points.size()))) +
+                                 " mm RMS off it",
+             kSamples);
   if (!vec.tangents.empty()) svg.legend("tangent lines of the fit", kTangents);
   svg.legend("vectorized polyline", kPolyline);
   svg.legend("cusps (dominant points)", kCusps, true);

@@ -37,6 +37,7 @@ struct Bounds {
 };
 
 inline const SvgStyle kSamples{"#9a9a9a", "none", 1.0, 1.0, ""};
+inline const SvgStyle kReference{"#212121", "none", 1.4, 0.8, "6,4"};
 inline const SvgStyle kSampleDots{"none", "#9a9a9a", 0.0, 1.0, ""};
 inline const SvgStyle kPolyline{"#1f5fbf", "none", 2.2, 1.0, ""};
 inline const SvgStyle kTangents{"#2e9d8f", "none", 1.0, 0.9, "5,3"};

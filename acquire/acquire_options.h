@@ -20,8 +20,12 @@ struct ForegroundOptions {
   double variance_threshold = 16.0;  // MOG2: squared Mahalanobis distance to a background mode
   double knn_distance = 400.0;       // KNN: squared distance to count as a background sample
   bool remove_shadows = true;        // pixels the model calls shadow are not foreground
-  int open_radius = 1;               // px: opening removes specks of noise up to this radius
-  int close_radius = 2;              // px: closing fills pinholes and seams up to this radius
+  int open_radius = 1;               // px of the model: opening removes specks up to this radius
+  int close_radius = 2;              // px of the model: closing fills pinholes and seams
+  // The model runs on frames scaled down to at most this width (0: full size), a quarter of the
+  // work at 1280×720; the mask is scaled back up a little generously, and the candidates'
+  // outlines come from the full-resolution colour key.
+  int model_width = 640;
 };
 
 struct ColourKey {

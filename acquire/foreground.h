@@ -2,8 +2,9 @@
 // a per-pixel Gaussian-mixture (or k-nearest-neighbour) background model, and the mask of the
 // pixels each frame differs from it by, cleaned of shadows and specks.
 //
-// The model is learned from the sequence itself (every frame, `learning_passes` times, so a pixel
-// the effector crosses now and then is still known as background), or from one background frame
+// The model is learned from the sequence itself (every frame, `learning_passes` times, each
+// weighing alike, so a pixel the effector crosses now and then is still known as background:
+// what a pixel shows in under 30% of the frames is foreground), or from one background frame
 // when the user has one (a plate shot without the capture model). Then every frame is compared
 // with the learned model without learning further.
 #pragma once

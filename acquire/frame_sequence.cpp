@@ -6,6 +6,7 @@
 #include <system_error>
 #include <utility>
 
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -57,13 +58,24 @@ FrameSequence read_folder(const fs::path& folder, std::size_t limit) {
       throw InputError(numbered[i].second.string() + ": frame number " + std::to_string(numbered[i].first) +
                        " is also " + numbered[i - 1].second.filename().string() + "'s; expected one file per frame");
 
+  if (numbered.size() > limit) numbered.resize(limit);
+  // Decoding PNGs is most of the time of an acquisition from files: one frame per core at a time.
+  std::vector<cv::Mat> images(numbered.size());
+  cv::parallel_for_(cv::Range(0, static_cast<int>(numbered.size())), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end; ++i) {
+      try {
+        images[static_cast<std::size_t>(i)] = cv::imread(numbered[static_cast<std::size_t>(i)].second.string(), cv::IMREAD_COLOR);
+      } catch (const cv::Exception&) {
+      }
+    }
+  });
   FrameSequence sequence;
   sequence.source = folder.string();
-  for (const auto& [number, path] : numbered) {
-    if (sequence.frames.size() == limit) break;
-    sequence.frames.push_back(read_image(path, "frame"));
-    sequence.numbers.push_back(number);
-    sequence.names.push_back(path.string());
+  for (std::size_t i = 0; i < numbered.size(); ++i) {
+    if (images[i].empty()) (void)read_image(numbered[i].second, "frame");  // says why, naming the file
+    sequence.frames.push_back(std::move(images[i]));
+    sequence.numbers.push_back(numbered[i].first);
+    sequence.names.push_back(numbered[i].second.string());
   }
   check_frame_sequence(sequence);
   return sequence;

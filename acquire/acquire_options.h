@@ -46,6 +46,10 @@ struct MatchCostOptions {
   double area_tolerance = 1.3;     // factor, > 1
   double colour_tolerance = 8.0;   // ΔE, > 0
   double gate = 18.5;
+  // A candidate more than this many times the track's area is never matched: the marker merged
+  // with another thing of its colour (two markers side by side make twice the area, which the
+  // soft area term alone would let through), and the frame is bridged.
+  double max_area_growth = 1.6;
 };
 
 enum class MotionModel { Velocity, Acceleration };

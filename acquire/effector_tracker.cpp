@@ -9,9 +9,11 @@
 namespace crowd::acquire {
 namespace {
 
-// The tracks tried from the first frame's candidates (largest first): enough for a marker among
-// a few other moving things of its colour.
+// The tracks tried from each of the first frames' candidates (largest first): enough for a
+// marker among a few other moving things of its colour, and for a marker that shows only from
+// the second or third frame on.
 constexpr int kMaxStarts = 8;
+constexpr int kStartFrames = 3;
 
 // How quickly the track's appearance follows its matches: a marker's area changes as it turns
 // and is partly hidden; a running mean over a few frames follows that without jumping.
@@ -67,34 +69,23 @@ cv::Matx22d innovation_of(const cv::KalmanFilter& kf) {
   return cv::Matx22d(S.at<double>(0, 0), S.at<double>(0, 1), S.at<double>(1, 0), S.at<double>(1, 1));
 }
 
-void coast(cv::KalmanFilter& kf) {
-  kf.statePre.copyTo(kf.statePost);
-  kf.errorCovPre.copyTo(kf.errorCovPost);
-}
-
 void correct(cv::KalmanFilter& kf, cv::Point2d z) {
   cv::Mat measurement = (cv::Mat_<double>(2, 1) << z.x, z.y);
   kf.correct(measurement);
-}
-
-int first_candidate(const std::vector<Candidate>& candidates, const std::optional<ColourKey>& key) {
-  if (!key) return 0;  // largest first
-  const cv::Vec3d wanted = lab_of(key->bgr);
-  int best = 0;
-  for (int i = 1; i < static_cast<int>(candidates.size()); ++i)
-    if (cv::norm(candidates[static_cast<std::size_t>(i)].lab - wanted) <
-        cv::norm(candidates[static_cast<std::size_t>(best)].lab - wanted))
-      best = i;
-  return best;
 }
 
 struct Prior {
   cv::Mat state, covariance;
 };
 
-// The track that starts on candidate `start` of the first frame with candidates.
-TrackResult follow(const std::vector<std::vector<Candidate>>& candidates, const std::vector<int>& numbers, int start,
-                   const TrackerOptions& options) {
+void set_measurement_noise(cv::KalmanFilter& kf, const TrackerOptions& options, double radius) {
+  const double noise = options.measurement_noise * radius;
+  kf.measurementNoiseCov = cv::Mat::eye(2, 2, CV_64F) * (noise * noise);
+}
+
+// The track that starts on candidate `start` of frame `start_frame`.
+TrackResult follow(const std::vector<std::vector<Candidate>>& candidates, const std::vector<int>& numbers,
+                   int start_frame, int start, const TrackerOptions& options) {
   const int n = static_cast<int>(candidates.size());
   TrackResult result;
   result.frames.resize(static_cast<std::size_t>(n));
@@ -110,7 +101,7 @@ TrackResult follow(const std::vector<std::vector<Candidate>>& candidates, const 
     auto& frame = result.frames[static_cast<std::size_t>(i)];
     const auto& here = candidates[static_cast<std::size_t>(i)];
     if (!kf) {
-      if (here.empty()) continue;
+      if (i < start_frame || here.empty()) continue;
       frame.chosen = start;
       const Candidate& c = here[static_cast<std::size_t>(frame.chosen)];
       radius = std::max(c.radius, 1.0);
@@ -125,12 +116,17 @@ TrackResult follow(const std::vector<std::vector<Candidate>>& candidates, const 
     const double dt = numbers[static_cast<std::size_t>(i)] - numbers[static_cast<std::size_t>(previous)];
     previous = i;
     set_dynamics(*kf, options.model, dt, options.process_noise * radius);
+    set_measurement_noise(*kf, options, radius);
     kf->predict();
     frame.predicted = cv::Point2d(kf->statePre.at<double>(0), kf->statePre.at<double>(1));
     frame.innovation = innovation_of(*kf);
     double best = std::numeric_limits<double>::infinity();
     for (int c = 0; c < static_cast<int>(here.size()); ++c) {
-      const MatchCost cost = match_cost(here[static_cast<std::size_t>(c)], *frame.predicted, frame.innovation, appearance, options.cost);
+      const Candidate& candidate = here[static_cast<std::size_t>(c)];
+      // Much larger than the track: the marker merged with something of its colour; its centre
+      // would be neither's, so the frame is bridged instead.
+      if (candidate.area > options.cost.max_area_growth * appearance.area) continue;
+      const MatchCost cost = match_cost(candidate, *frame.predicted, frame.innovation, appearance, options.cost);
       if (cost.total() <= options.cost.gate && cost.total() < best) {
         best = cost.total();
         frame.chosen = c;
@@ -152,7 +148,7 @@ TrackResult follow(const std::vector<std::vector<Candidate>>& candidates, const 
       continue;
     }
     forward[static_cast<std::size_t>(i)] = {kf->statePre.clone(), kf->errorCovPre.clone()};
-    coast(*kf);
+    // No correction: predict() has already made its prediction the filter's state.
     frame.state = TrackState::Bridged;
     if (++misses > options.max_missed) {
       result.lost_at = i - misses + 1;
@@ -175,6 +171,7 @@ TrackResult follow(const std::vector<std::vector<Candidate>>& candidates, const 
     auto& frame = result.frames[static_cast<std::size_t>(i)];
     const double dt = numbers[static_cast<std::size_t>(i + 1)] - numbers[static_cast<std::size_t>(i)];
     set_dynamics(backward, options.model, -dt, options.process_noise * radius);
+    set_measurement_noise(backward, options, radius);
     backward.predict();
     if (frame.state == TrackState::Matched) {
       correct(backward, frame.position);
@@ -190,7 +187,6 @@ TrackResult follow(const std::vector<std::vector<Candidate>>& candidates, const 
     const cv::Mat position = covariance * (info_f * f.state.rowRange(0, 2) + info_b * backward.statePre.rowRange(0, 2));
     frame.position = {position.at<double>(0), position.at<double>(1)};
     ++result.bridged;
-    coast(backward);
   }
   return result;
 }
@@ -199,23 +195,30 @@ TrackResult follow(const std::vector<std::vector<Candidate>>& candidates, const 
 
 TrackResult track_effector(const std::vector<std::vector<Candidate>>& candidates, const std::vector<int>& numbers,
                            const std::optional<ColourKey>& key, const TrackerOptions& options) {
-  // Every candidate of the first frame that has any starts a track; the one matched in the most
-  // frames is the effector's (something that merely passes through leaves, or is lost), then
-  // the cheaper, then the one whose start is nearest the key's colour.
-  std::size_t first = 0;
-  while (first < candidates.size() && candidates[first].empty()) ++first;
-  if (first == candidates.size()) return follow(candidates, numbers, -1, options);
-  const int starts = std::min<int>(static_cast<int>(candidates[first].size()), kMaxStarts);
-  const int keyed = first_candidate(candidates[first], key);
+  // Every candidate of the first frames that have any starts a track; the one matched in the
+  // most frames is the effector's (something that merely passes through leaves, or is lost),
+  // then the cheaper, then the one whose start is nearest the key's colour.
   std::optional<TrackResult> best;
-  for (int start = 0; start < starts; ++start) {
-    TrackResult track = follow(candidates, numbers, start, options);
-    const bool better = !best || track.matched > best->matched ||
-                        (track.matched == best->matched &&
-                         (track.mean_cost < best->mean_cost || (track.mean_cost == best->mean_cost && start == keyed)));
-    if (better) best = std::move(track);
+  double best_colour = 0.0;
+  int start_frames = 0;
+  for (int frame = 0; frame < static_cast<int>(candidates.size()) && start_frames < kStartFrames; ++frame) {
+    const auto& here = candidates[static_cast<std::size_t>(frame)];
+    if (here.empty()) continue;
+    ++start_frames;
+    for (int start = 0; start < std::min<int>(static_cast<int>(here.size()), kMaxStarts); ++start) {
+      TrackResult track = follow(candidates, numbers, frame, start, options);
+      const double colour = key ? cv::norm(here[static_cast<std::size_t>(start)].lab - lab_of(key->bgr)) : 0.0;
+      const auto tied = [&] { return std::abs(track.mean_cost - best->mean_cost) <= 1e-9 * (1.0 + best->mean_cost); };
+      const bool better = !best || track.matched > best->matched ||
+                          (track.matched == best->matched &&
+                           (tied() ? colour < best_colour : track.mean_cost < best->mean_cost));
+      if (better) {
+        best = std::move(track);
+        best_colour = colour;
+      }
+    }
   }
-  return *best;
+  return best ? *best : follow(candidates, numbers, 0, -1, options);
 }
 
 }  // namespace crowd::acquire

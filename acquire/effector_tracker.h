@@ -7,11 +7,14 @@
 //   the marker's size in the image, so one setting suits near and far cameras alike:
 //   `process_noise` is the standard deviation of the acceleration (jerk) per frame and
 //   `measurement_noise` that of a candidate's centre, both in marker radii.
-// - Start: every candidate of the first frame with candidates (up to 8, largest first) starts a
-//   track, at rest with a velocity uncertainty of `start_speed` marker radii per frame; the track
-//   matched in the most frames wins (another moving thing leaves the picture or the chain's
-//   reach, or is lost), then the one of lower mean cost, then the one that started on the
-//   candidate nearest the key's colour.
+// - Start: every candidate (up to 8, largest first) of each of the first 3 frames that have
+//   candidates starts a track, at rest with a velocity uncertainty of `start_speed` marker radii
+//   per frame; the track matched in the most frames wins (another moving thing leaves the
+//   picture or the chain's reach, or is lost), then the one of lower mean cost, then, between
+//   equally good ones, the one that started on the candidate nearest the key's colour.
+// - Matching: the candidate of least cost within the gate (acquire/match_cost.h), never one
+//   more than max_area_growth times the track's area (a merge with another thing of the marker's
+//   colour).
 // - Misses: the filter coasts on its prediction. A gap of at most `max_missed` frames between two
 //   matches is bridged, afterwards, by fusing the forward prediction of the position with a
 //   backward one from the matches after the gap, each weighted by its certainty: the bridge
@@ -61,7 +64,7 @@ struct TrackResult {
 };
 
 // `candidates[i]` are frame i's (acquire/marker_candidates.h); `numbers[i]` its frame number
-// (increasing; the gaps between numbers are the time steps). `key` picks the first candidate.
+// (increasing; the gaps between numbers are the time steps). `key` breaks ties between starts.
 TrackResult track_effector(const std::vector<std::vector<Candidate>>& candidates, const std::vector<int>& numbers,
                            const std::optional<ColourKey>& key, const TrackerOptions& options);
 

@@ -13,6 +13,8 @@
 // A candidate is accepted when its cost is at most `gate`; the default, 18.5, is the 99.9% point
 // of χ² with four degrees of freedom (two of position, one each of area and colour), so an honest
 // match fails the gate about once in a thousand frames. The lowest-cost accepted candidate wins.
+// Apart from the cost, a candidate more than max_area_growth times the track's area is refused
+// (acquire/effector_tracker.h).
 #pragma once
 #include <opencv2/core/matx.hpp>
 #include <opencv2/core/types.hpp>

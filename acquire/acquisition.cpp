@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <opencv2/core/utils/logger.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "acquire/effector_tracker.h"
@@ -43,7 +43,20 @@ std::string frames_text(const FrameSequence& sequence) {
   return std::to_string(sequence.frames.size()) + " frame" + (sequence.frames.size() == 1 ? "" : "s");
 }
 
+// Fewer frames than this cannot teach a background model what the effector is not.
+constexpr int kMinFramesToLearn = 5;
+
 }  // namespace
+
+void check_colour_key(const ColourKey& key) {
+  cv::Mat hsv;
+  cv::cvtColor(cv::Mat(1, 1, CV_8UC3, cv::Scalar(key.bgr[0], key.bgr[1], key.bgr[2])), hsv, cv::COLOR_BGR2HSV);
+  const cv::Vec3b v = hsv.at<cv::Vec3b>(0, 0);
+  if (v[1] < key.min_saturation * 255.0 || v[2] < key.min_value * 255.0)
+    throw InputError("the marker's colour, sRGB " + std::to_string(key.bgr[2]) + "," + std::to_string(key.bgr[1]) + "," +
+                     std::to_string(key.bgr[0]) + ", is " + (v[2] < key.min_value * 255.0 ? "too dark" : "a grey") +
+                     " to key on: it has no hue; give a saturated colour (--marker-color R,G,B) or --marker-color none");
+}
 
 std::array<unsigned char, 3> srgb_bgr(glm::vec3 linear_rgb) {
   const auto encode = [](float c) {
@@ -68,20 +81,28 @@ Acquisition acquire_curve(const std::filesystem::path& input, const std::optiona
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   const FrameSequence sequence = read_frame_sequence(input);
   std::optional<cv::Mat> background_image;
-  if (background) background_image = read_image(*background, "background");
-  return acquire_from_sequence(sequence, background_image ? &*background_image : nullptr, rig, options, preview, progress);
+  if (background) background_image = read_image(*background, "a background image");
+  return acquire_from_sequence(sequence, background_image ? &*background_image : nullptr, rig, options, preview, progress,
+                               background ? background->string() : "background");
 }
 
 Acquisition acquire_from_sequence(const FrameSequence& sequence, const cv::Mat* background, const CaptureRig& rig,
-                                  const AcquireOptions& options, const PreviewSink& preview, const ProgressSink& progress) {
+                                  const AcquireOptions& options, const PreviewSink& preview, const ProgressSink& progress,
+                                  const std::string& background_name) {
   check_frame_sequence(sequence);
   const int count = static_cast<int>(sequence.frames.size());
   const PinholeCamera camera = camera_for(rig, sequence.width(), sequence.height(), sequence.source);
   if (!(rig.fps > 0.0) || !std::isfinite(rig.fps)) throw InputError("--fps: expected a frame rate > 0");
+  if (options.candidates.key) check_colour_key(*options.candidates.key);
+  // Learned from the sequence, the background is what each pixel shows most of the time: with
+  // fewer frames than this, the effector itself is most of what some pixels show.
+  if (!background && count < kMinFramesToLearn)
+    throw InputError(sequence.source + ": " + frames_text(sequence) + (count == 1 ? " is" : " are") + " too few to learn the background from (at least " +
+                     std::to_string(kMinFramesToLearn) + "); give --background with an image of the scene without the model");
 
   if (progress) progress("background", 0, 1);
-  const std::vector<cv::Mat> masks =
-      foreground_masks(sequence, background ? std::optional<cv::Mat>(*background) : std::nullopt, options.foreground);
+  const std::vector<cv::Mat> masks = foreground_masks(
+      sequence, background ? std::optional<cv::Mat>(*background) : std::nullopt, options.foreground, background_name);
   if (progress) progress("background", 1, 1);
   std::size_t moving = 0;
   for (const cv::Mat& mask : masks) moving += static_cast<std::size_t>(cv::countNonZero(mask));
@@ -146,6 +167,20 @@ Acquisition acquire_from_sequence(const FrameSequence& sequence, const cv::Mat* 
                          std::to_string(options.tracker.max_missed) + " frames from frame " +
                          std::to_string(sequence.numbers[static_cast<std::size_t>(at)]) +
                          " on (--max-missed); --preview DIR shows the candidates and the prediction");
+  }
+
+  // Frames before the first match and after the last are left out, as long as they are few: more
+  // than a bridge may span means the effector was not found there, which is the user's to see.
+  const int leading = track.first_match, trailing = count - 1 - track.last_match;
+  if (track.first_match >= 0 && std::max(leading, trailing) > options.tracker.max_missed) {
+    hand_out_preview();
+    const bool at_start = leading >= trailing;
+    const int from = at_start ? 0 : track.last_match + 1, to = at_start ? track.first_match - 1 : count - 1;
+    throw LostTrackError(sequence.names[static_cast<std::size_t>(from)] + ": the effector was not tracked in frames " +
+                         std::to_string(sequence.numbers[static_cast<std::size_t>(from)]) + "-" +
+                         std::to_string(sequence.numbers[static_cast<std::size_t>(to)]) + (at_start ? ", before" : ", after") +
+                         " the track, more than --max-missed " + std::to_string(options.tracker.max_missed) +
+                         "; --preview DIR shows what was seen (leave those frames out of INPUT to take the rest)");
   }
 
   Acquisition result;

@@ -14,8 +14,10 @@
 // lost track, after the preview of every frame was handed out, since it shows why): what
 // acquire/frame_sequence.h rejects; frames whose size is not the rig camera's (another size of
 // the same aspect is fine: the intrinsics are scaled to it); a sequence in which nothing moves;
-// moving regions of which none has the marker's colour or is within reach; a lost track; fewer
-// than 3 tracked frames; a pixel whose ray misses the motion plane.
+// moving regions of which none has the marker's colour or is within reach; a marker colour
+// without hue; fewer than 5 frames without a background image; a lost track, or more than
+// max_missed frames untracked before the first match or after the last (LostTrackError);
+// fewer than 3 tracked frames; a pixel whose ray misses the motion plane.
 #pragma once
 #include <array>
 #include <filesystem>
@@ -81,7 +83,11 @@ Acquisition acquire_curve(const std::filesystem::path& input, const std::optiona
 // The same on frames in memory (`background` may be null).
 Acquisition acquire_from_sequence(const FrameSequence& sequence, const cv::Mat* background, const CaptureRig& rig,
                                   const AcquireOptions& options, const PreviewSink& preview = {},
-                                  const ProgressSink& progress = {});
+                                  const ProgressSink& progress = {}, const std::string& background_name = "background");
+
+// InputError unless the key has a hue to key on (saturated and bright enough: not a grey,
+// black or white).
+void check_colour_key(const ColourKey& key);
 
 // The size (width, height) of the first frame of a folder or video, as read_frame_sequence
 // would read it; InputError as it would give.

@@ -7,6 +7,7 @@
 #include "retarget/crowd.h"
 #include "retarget/crowd_motion.h"
 #include "retarget/input_error.h"
+#include "retarget/motion_surface.h"
 
 namespace crowd::acquire {
 namespace {
@@ -36,6 +37,20 @@ CaptureRig rig_from_scene(const retarget::Scene& scene, int character, const std
   const retarget::Chain* chain = kind.skeleton.find_chain(kind.chain);
   if (!chain) throw InputError(scene_name + ": kind \"" + kind.name + "\" has no chain to capture");
   const retarget::Proportions proportions = retarget::character_proportions(scene.characters, model_character);
+  // One camera recovers a curve on a known plane: the capture model's curve must lie on its
+  // chain root's XY plane, as a 2D stored curve played on the scaled surface does.
+  const std::string who = scene_name + ": kind \"" + kind.name + "\"";
+  if (scene.motion.enabled) {
+    if (kind.target.kind != retarget::TargetKind::Scaled)
+      throw InputError(who + " maps the curve onto a " + (kind.target.kind == retarget::TargetKind::Plane ? "plane" : "sphere") +
+                       " patch of its own; a capture model plays its curve as stored (\"target\": \"scaled\"), on its chain root's plane");
+    const auto& surface = scene.motion.curve.surface;
+    const glm::vec3 normal = glm::cross(surface.u_axis, surface.v_axis);
+    if (surface.kind != retarget::SurfaceKind::Plane || std::abs(glm::normalize(normal).z) < 0.9999f ||
+        std::abs(surface.origin.z) > 1e-4f)
+      throw InputError(who + " plays a curve that does not lie on its chain root's XY plane (" + scene.motion.curve_source +
+                       "); one camera recovers a curve on a known plane only: capture a 2D curve");
+  }
 
   CaptureRig rig;
   rig.camera = from_scene_camera(scene.camera, scene.render.width, scene.render.height);

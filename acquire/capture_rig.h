@@ -38,7 +38,9 @@ struct CaptureRig {
 // The rig of a scene that rendered the frames: its camera at its image size, its frame rate,
 // and character `character` (of the crowd the scene generates) as the capture model: its kind's
 // driven chain, with the character's scale and limb factors in the bone lengths, its marker's
-// colour. InputError for a character that does not exist or a scene without motion.
+// colour. InputError for a character that does not exist, a scene without motion, or a kind
+// that does not play its curve as stored on its chain root's XY plane (a target patch of its
+// own, a 3D curve): one camera recovers a curve on a known plane only.
 CaptureRig rig_from_scene(const retarget::Scene& scene, int character, const std::string& scene_name);
 
 // A rig given piece by piece: a builtin skeleton's chain (at scale 1) standing with its origin at

@@ -4,10 +4,11 @@
 #include <cmath>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 
+#include "acquire/frame_sequence.h"
 #include "acquire/skeleton_path.h"
 #include "retarget/input_error.h"
 
@@ -20,6 +21,14 @@ using retarget::InputError;
 constexpr double kMinContrast = 32.0;
 // A drawing is strokes on paper: more ink than this share of the image is not one.
 constexpr double kMaxInkShare = 0.5;
+// A second piece of ink this large next to the largest makes the drawing ambiguous (two curves),
+// as does a path that leaves out this much of the thinned stroke (a branching drawing).
+constexpr double kMaxSecondPiece = 0.25;
+constexpr double kMinPathShare = 0.6;
+// Bounds that keep a typo from writing gigabytes or numbers beyond float range.
+constexpr double kMinPixelSize = 1e-6, kMaxPixelSize = 1.0;
+constexpr int kMaxSamples = 100000;
+constexpr double kMinRate = 1e-3, kMaxRate = 1e4;
 
 double step_length(cv::Point a, cv::Point b) { return (a.x != b.x && a.y != b.y) ? std::sqrt(2.0) : 1.0; }
 
@@ -44,16 +53,15 @@ std::vector<cv::Point2d> resample(const std::vector<cv::Point>& path, int sample
 }  // namespace
 
 DrawingCurve curve_from_drawing(const std::filesystem::path& image_path, const DrawingOptions& options) {
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   const std::string name = image_path.string();
-  if (!(options.pixel_size > 0.0) || !std::isfinite(options.pixel_size)) throw InputError("--pixel-size: expected metres per pixel > 0");
-  if (options.samples < static_cast<int>(retarget::kMinCurvePoints)) throw InputError("--samples: expected at least 3");
-  if (!(options.fps > 0.0) || !std::isfinite(options.fps)) throw InputError("--fps: expected a rate > 0");
+  if (!(options.pixel_size >= kMinPixelSize && options.pixel_size <= kMaxPixelSize))
+    throw InputError("--pixel-size: expected metres per pixel in [1e-6, 1]");
+  if (options.samples < static_cast<int>(retarget::kMinCurvePoints) || options.samples > kMaxSamples)
+    throw InputError("--samples: expected 3 to " + std::to_string(kMaxSamples) + " samples");
+  if (!(options.fps >= kMinRate && options.fps <= kMaxRate)) throw InputError("--fps: expected a rate in [0.001, 10000] Hz");
   cv::Mat grey;
-  try {
-    grey = cv::imread(name, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception&) {
-  }
-  if (grey.empty()) throw InputError(name + ": not an image that decodes (PNG, JPEG or BMP)");
+  cv::cvtColor(read_image(image_path, "a drawing"), grey, cv::COLOR_BGR2GRAY);
   double darkest = 0.0, lightest = 0.0;
   cv::minMaxLoc(grey, &darkest, &lightest);
   if (lightest - darkest < kMinContrast)
@@ -73,6 +81,14 @@ DrawingCurve curve_from_drawing(const std::filesystem::path& image_path, const D
   int largest = 1;
   for (int label = 2; label <= pieces; ++label)
     if (stats.at<int>(label, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) largest = label;
+  int second_area = 0;
+  for (int label = 1; label <= pieces; ++label)
+    if (label != largest) second_area = std::max(second_area, stats.at<int>(label, cv::CC_STAT_AREA));
+  const int largest_area = stats.at<int>(largest, cv::CC_STAT_AREA);
+  if (second_area > kMaxSecondPiece * largest_area)
+    throw InputError(name + ": " + std::to_string(pieces) + " separate strokes, the second " +
+                     std::to_string(static_cast<int>(100.0 * second_area / largest_area)) +
+                     "% the size of the first: which is the curve? Draw one stroke per image");
   cv::Mat stroke = labels == largest;
   cv::Mat thin;
   cv::ximgproc::thinning(stroke, thin, cv::ximgproc::THINNING_ZHANGSUEN);
@@ -84,10 +100,14 @@ DrawingCurve curve_from_drawing(const std::filesystem::path& image_path, const D
   const std::vector<cv::Point>& path = ordered.pixels;
   if (path.size() < retarget::kMinCurvePoints)
     throw InputError(name + ": no curve: the strokes thin to a path of " + std::to_string(path.size()) + " pixel(s)");
+  if (static_cast<double>(path.size()) < kMinPathShare * ordered.skeleton_pixels)
+    throw InputError(name + ": the stroke branches: one path through it covers " + std::to_string(path.size()) + " of its " +
+                     std::to_string(ordered.skeleton_pixels) + " pixels; draw the curve as one line (crossings are fine)");
   DrawingCurve result;
   result.ink_pieces = pieces;
   result.closed = ordered.closed;
   result.path_pixels = static_cast<int>(path.size());
+  result.skeleton_pixels = ordered.skeleton_pixels;
 
   const glm::dvec2 origin = options.origin.value_or(glm::dvec2(0.5 * grey.cols - 0.5, 0.5 * grey.rows - 0.5));
   retarget::RawCurve& curve = result.curve;

@@ -12,7 +12,10 @@
 // Coordinates: pixel (u, v) goes to x = (u − origin.u)·pixel_size, y = (origin.v − v)·pixel_size
 // (y up), z = 0: a 2D curve in the standard model's chain-root frame; sample i is at i / fps.
 // Errors (InputError naming the image): not an image; no ink (or nothing but ink: no paper);
-// ink that thins to fewer than 3 pixels.
+// a second piece of ink more than a quarter the size of the largest (two curves); a path that
+// covers less than 60% of the thinned stroke (a branching drawing); ink that thins to fewer than
+// 3 pixels; --pixel-size outside [1e-6, 1] m, --samples outside [3, 100000], --fps outside
+// [0.001, 10000].
 #pragma once
 #include <filesystem>
 #include <optional>
@@ -36,6 +39,7 @@ struct DrawingCurve {
   retarget::RawCurve curve;
   int ink_pieces = 0;     // connected pieces of ink found; all but the largest were left out
   int path_pixels = 0;    // skeleton pixels on the ordered path
+  int skeleton_pixels = 0;  // of the thinned stroke: the rest were side branches, left out
   bool closed = false;
 };
 

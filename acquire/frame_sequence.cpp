@@ -8,6 +8,7 @@
 
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "retarget/input_error.h"
@@ -38,6 +39,35 @@ std::optional<int> number_in_name(const fs::path& path) {
 
 std::string size_text(const cv::Mat& image) { return std::to_string(image.cols) + "x" + std::to_string(image.rows); }
 
+std::string format_text(const cv::Mat& image) {
+  const int channels = image.channels();
+  std::string text = channels == 1 ? "greyscale" : channels == 2 ? "greyscale with alpha" : channels == 4 ? "colour with alpha" : "colour";
+  text += image.depth() == CV_16U ? ", 16-bit" : image.depth() == CV_8U ? ", 8-bit" : ", of an unusual depth";
+  return text;
+}
+
+// 8-bit BGR, whatever the file held: grey spread to three channels, alpha dropped, 16 bits
+// scaled down.
+cv::Mat as_bgr8(const cv::Mat& image) {
+  cv::Mat eight;
+  if (image.depth() == CV_16U) image.convertTo(eight, CV_8U, 1.0 / 257.0);
+  else if (image.depth() == CV_8U) eight = image;
+  else image.convertTo(eight, CV_8U);
+  cv::Mat bgr;
+  switch (eight.channels()) {
+    case 1: cv::cvtColor(eight, bgr, cv::COLOR_GRAY2BGR); break;
+    case 2: {
+      cv::Mat grey;
+      cv::extractChannel(eight, grey, 0);
+      cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
+      break;
+    }
+    case 4: cv::cvtColor(eight, bgr, cv::COLOR_BGRA2BGR); break;
+    default: bgr = eight; break;
+  }
+  return bgr;
+}
+
 FrameSequence read_folder(const fs::path& folder, std::size_t limit) {
   std::vector<fs::path> files;
   std::error_code error;
@@ -48,8 +78,16 @@ FrameSequence read_folder(const fs::path& folder, std::size_t limit) {
     throw InputError(folder.string() + ": expected frames (.png, .jpg, .jpeg or .bmp files), found none");
 
   std::vector<std::pair<int, fs::path>> numbered;
-  const bool all_numbered = std::all_of(files.begin(), files.end(), [](const fs::path& p) { return number_in_name(p).has_value(); });
   std::sort(files.begin(), files.end());
+  const auto count_numbered = std::count_if(files.begin(), files.end(), [](const fs::path& p) { return number_in_name(p).has_value(); });
+  const bool all_numbered = count_numbered == static_cast<std::ptrdiff_t>(files.size());
+  // A plate or a note beside numbered frames is not a frame: taking it for frame 0 would shift
+  // every time by a frame.
+  if (count_numbered > 0 && !all_numbered)
+    for (const fs::path& p : files)
+      if (!number_in_name(p))
+        throw InputError(p.string() + ": the other frames are numbered by their names, this one is not; move it out of " +
+                         folder.string() + " (a background plate goes with --background)");
   for (std::size_t i = 0; i < files.size(); ++i)
     numbered.emplace_back(all_numbered ? *number_in_name(files[i]) : static_cast<int>(i), files[i]);
   std::stable_sort(numbered.begin(), numbered.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -64,7 +102,7 @@ FrameSequence read_folder(const fs::path& folder, std::size_t limit) {
   cv::parallel_for_(cv::Range(0, static_cast<int>(numbered.size())), [&](const cv::Range& range) {
     for (int i = range.start; i < range.end; ++i) {
       try {
-        images[static_cast<std::size_t>(i)] = cv::imread(numbered[static_cast<std::size_t>(i)].second.string(), cv::IMREAD_COLOR);
+        images[static_cast<std::size_t>(i)] = cv::imread(numbered[static_cast<std::size_t>(i)].second.string(), cv::IMREAD_UNCHANGED);
       } catch (const cv::Exception&) {
       }
     }
@@ -72,8 +110,12 @@ FrameSequence read_folder(const fs::path& folder, std::size_t limit) {
   FrameSequence sequence;
   sequence.source = folder.string();
   for (std::size_t i = 0; i < numbered.size(); ++i) {
-    if (images[i].empty()) (void)read_image(numbered[i].second, "frame");  // says why, naming the file
-    sequence.frames.push_back(std::move(images[i]));
+    if (images[i].empty()) (void)read_image(numbered[i].second, "a frame");  // says why, naming the file
+    if (images[i].type() != images.front().type())
+      throw InputError(numbered[i].second.string() + ": the frame is " + format_text(images[i]) + ", but " +
+                       numbered.front().second.filename().string() + " is " + format_text(images.front()) +
+                       " (every frame of a sequence has one format)");
+    sequence.frames.push_back(as_bgr8(images[i]));
     sequence.numbers.push_back(numbered[i].first);
     sequence.names.push_back(numbered[i].second.string());
   }
@@ -116,13 +158,14 @@ FrameSequence read_video(const fs::path& video, std::size_t limit) {
 
 cv::Mat read_image(const fs::path& path, const std::string& what) {
   std::error_code error;
-  if (!fs::is_regular_file(path, error)) throw InputError(path.string() + ": " + what + ": no such file");
+  if (!fs::is_regular_file(path, error)) throw InputError(path.string() + ": no such file (expected " + what + ")");
   cv::Mat image;
   try {
-    image = cv::imread(path.string(), cv::IMREAD_COLOR);
+    image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception&) {
   }
-  if (image.empty()) throw InputError(path.string() + ": " + what + ": not an image that decodes (PNG, JPEG or BMP)");
+  if (image.empty()) throw InputError(path.string() + ": not an image that decodes (PNG, JPEG or BMP), expected " + what);
+  image = as_bgr8(image);
   return image;
 }
 

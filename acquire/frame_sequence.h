@@ -3,12 +3,15 @@
 //
 // Contract: every frame is 8-bit BGR and all have one size. A folder's frames are its files
 // ending in .png, .jpg, .jpeg or .bmp (any case), ordered by the last run of digits in the name
-// when every name has one (frame_00007.png is frame 7), else by name, numbered 0, 1, ...; other
-// files are ignored. A video's frames are numbered from 0 in decoding order. Frames are held in
-// memory (2.8 MB per 1280×720 frame).
+// when every name has one (frame_00007.png is frame 7), else, when none has, by name, numbered
+// 0, 1, ...; other files are ignored. Files are read as they are and converted: greyscale spread
+// to colour, alpha dropped, 16 bits scaled to 8, as long as every frame has the first's format.
+// A video's frames are numbered from 0 in decoding order (its own frame rate is not read: the
+// scene's or --fps is used). Frames are held in memory (2.8 MB per 1280×720 frame).
 // Errors (InputError, naming the input and the frame): no such path, a folder without images,
-// an image that does not decode, a frame whose size differs from the first's, a video that does
-// not open or holds no frame.
+// an unnumbered image among numbered frames, two files of one number, an image that does not
+// decode, a frame whose size or format differs from the first's, a video that does not open or
+// holds no frame.
 #pragma once
 #include <filesystem>
 #include <string>

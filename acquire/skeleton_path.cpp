@@ -160,14 +160,18 @@ Graph read_graph(const Skeleton& skeleton, cv::Size size, std::size_t merge_leng
       consumed.at<uchar>(current) = 255;
       std::optional<cv::Point> next;
       std::optional<int> arrives;
+      bool touches_start = false;
       for (const cv::Point q : skeleton.neighbours(current)) {
         if (is_junction(q)) {
-          // The group it started from does not end it at its first pixel.
-          if (!(run.pixels.size() == 1 && group_of(q) == from)) arrives = group_of(q);
+          // The group it started from does not end it at its first pixel...
+          if (run.pixels.size() == 1 && group_of(q) == from) touches_start = true;
+          else arrives = group_of(q);
         } else if (!consumed.at<uchar>(q)) {
           next = q;
         }
       }
+      // ...unless there is nowhere else to go: a pixel on the rim of its own junction.
+      if (!arrives && !next && touches_start) arrives = from;
       if (arrives && !next) {
         run.to = *arrives;
         return run;
@@ -194,14 +198,27 @@ Graph read_graph(const Skeleton& skeleton, cv::Size size, std::size_t merge_leng
     }
   // Runs that leave a group and come back at once (two pixels of one group) are no runs at all.
   // Two groups joined by a short run are one junction.
+  // A merged junction stays small (no wider than twice the merge length), so that the crossings
+  // of a hatching do not chain into one junction across the whole drawing.
   std::vector<int> parent(static_cast<std::size_t>(groups));
   std::iota(parent.begin(), parent.end(), 0);
+  std::vector<cv::Rect> extent(static_cast<std::size_t>(groups));
+  for (const cv::Point p : pixels)
+    if (is_junction(p)) {
+      cv::Rect& box = extent[static_cast<std::size_t>(group_of(p))];
+      box = box.area() == 0 ? cv::Rect(p, cv::Size(1, 1)) : (box | cv::Rect(p, cv::Size(1, 1)));
+    }
   std::vector<Run> kept;
   for (Run& run : runs) {
     if (run.from >= 0 && run.to >= 0 && run.pixels.size() <= merge_length) {
-      parent[static_cast<std::size_t>(find_root(parent, run.from))] = find_root(parent, run.to);
-      for (const cv::Point p : run.pixels) junction.at<uchar>(p) = 255, group.at<int>(p) = run.to + 1;
-      continue;
+      const int a = find_root(parent, run.from), b = find_root(parent, run.to);
+      const cv::Rect both = extent[static_cast<std::size_t>(a)] | extent[static_cast<std::size_t>(b)];
+      if (a == b || std::hypot(both.width, both.height) <= 2.0 * static_cast<double>(merge_length)) {
+        parent[static_cast<std::size_t>(a)] = b;
+        extent[static_cast<std::size_t>(b)] = both;
+        for (const cv::Point p : run.pixels) junction.at<uchar>(p) = 255, group.at<int>(p) = run.to + 1;
+        continue;
+      }
     }
     kept.push_back(std::move(run));
   }
@@ -313,7 +330,8 @@ SkeletonPath order_skeleton(const cv::Mat& input, int spur_length, int merge_len
       const cv::Point behind = first_pixels[at == 0 ? 0 : at - 1];
       forward = ahead.y >= behind.y;
     } else {
-      forward = at == 0;
+      // The start is a stroke end: walk away from it.
+      forward = first.from == -1 && at == 0;
     }
     if (forward) append(path, first_pixels, at, first_pixels.size(), true);
     else append(path, first_pixels, 0, at + 1, false);

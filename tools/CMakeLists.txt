@@ -10,6 +10,7 @@ add_library(crowd_cli STATIC
   curve_plot_figure.cpp
   figure_support.cpp
   curve_input.cpp
+  standard_model.cpp
   svg_canvas.cpp
   info_command.cpp
   render_command.cpp

@@ -8,13 +8,17 @@
 // curve is written; the CSV is written atomically.
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
+#include <utility>
 #include <filesystem>
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
 #include "acquire/acquisition.h"
@@ -31,6 +35,7 @@
 #include "tools/frame_range.h"
 #include "tools/output_folder.h"
 #include "tools/progress.h"
+#include "tools/standard_model.h"
 
 namespace crowd::tools {
 namespace {
@@ -69,19 +74,18 @@ glm::dvec3 vec3_option(const std::string& text, const std::string& option) {
   return {v[0], v[1], v[2]};
 }
 
-retarget::StandardModel builtin_model(const std::string& spec, retarget::Skeleton& skeleton) {
-  const auto colon = spec.find(':');
-  if (colon == std::string::npos) throw InputError("--model " + spec + ": expected SKELETON:CHAIN, e.g. arm2:arm");
-  retarget::StandardModel model;
-  model.skeleton = spec.substr(0, colon);
-  model.chain = spec.substr(colon + 1);
-  const auto found = retarget::builtin_skeleton(model.skeleton);
-  if (!found) throw InputError("--model " + spec + ": no builtin skeleton '" + model.skeleton + "'");
-  const auto* chain = found->find_chain(model.chain);
-  if (!chain) throw InputError("--model " + spec + ": skeleton " + model.skeleton + " has no chain '" + model.chain + "'");
-  model.bone_lengths = found->chain_bone_lengths(*chain);
-  skeleton = *found;
-  return model;
+// An output file is checked before any work: its folder exists and it is not a folder itself.
+void check_output_file(const std::string& path, const std::string& option) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::is_directory(path, error)) throw InputError(option + " " + path + ": is a folder, expected a file to write");
+  const fs::path parent = fs::absolute(path, error).parent_path();
+  if (!fs::is_directory(parent, error)) throw InputError(option + " " + path + ": no folder " + parent.string() + " to write it in");
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code error;
+  return std::filesystem::equivalent(a, b, error);
 }
 
 // The camera, model and frame rate, from the scene or piece by piece; options given override
@@ -104,8 +108,9 @@ acquire::CaptureRig make_rig(const AcquireCli& cli) {
       throw InputError("the camera: without --scene, give --camera-position, --camera-target and --fov-deg (and "
                        "--intrinsics for a camera that is not the renderer's)");
     retarget::Skeleton skeleton;
-    const auto model = builtin_model(cli.model.empty() ? "arm2:arm" : cli.model, skeleton);
+    const auto model = standard_model_option(cli.model.empty() ? "arm2:arm" : cli.model, &skeleton);
     size = acquire::first_frame_size(cli.input);
+    if (!std::isfinite(cli.model_facing_deg)) throw InputError("--model-facing-deg: expected a finite heading in degrees");
     rig = acquire::rig_from_model(model, skeleton, vec3_option(cli.model_position, "--model-position"),
                                   cli.model_facing_deg * std::numbers::pi / 180.0, rig.camera, 30.0);
   }
@@ -116,13 +121,19 @@ acquire::CaptureRig make_rig(const AcquireCli& cli) {
       throw InputError("--fov-deg: expected a vertical field of view in (0, 180) degrees");
     camera.fov_y = static_cast<float>(*cli.fov_deg * std::numbers::pi / 180.0);
   }
+  if (!(glm::distance(camera.position, camera.target) > 1e-6f))
+    throw InputError("--camera-target: expected a point away from the camera position, got the position itself");
   if (camera_options || cli.scene.empty()) rig.camera = acquire::from_scene_camera(camera, size.x, size.y);
   if (!cli.intrinsics.empty()) {
     const auto k = parse_numbers(cli.intrinsics, 4, "--intrinsics", "FX,FY,CX,CY in pixels, e.g. 1000,1000,639.5,359.5");
     rig.camera = acquire::with_intrinsics(rig.camera, k[0], k[1], k[2], k[3]);
+    const glm::ivec2 frame = acquire::first_frame_size(cli.input);
+    if (!(k[2] >= 0.0 && k[2] <= frame.x && k[3] >= 0.0 && k[3] <= frame.y))
+      throw InputError("--intrinsics " + cli.intrinsics + ": expected the principal point CX,CY inside the " +
+                       std::to_string(frame.x) + "x" + std::to_string(frame.y) + " frames");
   }
   if (cli.fps) {
-    if (!(*cli.fps > 0.0)) throw InputError("--fps: expected frames per second > 0");
+    if (!(*cli.fps > 0.0 && *cli.fps <= 1000.0)) throw InputError("--fps: expected frames per second in (0, 1000]");
     rig.fps = *cli.fps;
   }
   if (!std::isfinite(cli.plane_z)) throw InputError("--plane-z: expected a finite offset in metres");
@@ -191,8 +202,7 @@ int run_drawing(const AcquireCli& cli) {
     const auto o = parse_numbers(cli.origin, 2, "--origin", "U,V in pixels, e.g. 320,240");
     options.origin = glm::dvec2(o[0], o[1]);
   }
-  retarget::Skeleton skeleton;
-  options.model = builtin_model(cli.model.empty() ? "arm2:arm" : cli.model, skeleton);
+  options.model = standard_model_option(cli.model.empty() ? "arm2:arm" : cli.model);
   const auto drawing = acquire::curve_from_drawing(cli.image, options);
   const std::vector<std::string> comments = {
       "extracted by crowd acquire from the drawing " + cli.image + ": " + std::to_string(drawing.path_pixels) +
@@ -202,6 +212,9 @@ int run_drawing(const AcquireCli& cli) {
   std::printf("drawing:    %s (%s stroke, %d pixels along it%s)\n", cli.image.c_str(), drawing.closed ? "closed" : "open",
               drawing.path_pixels,
               drawing.ink_pieces > 1 ? (", " + std::to_string(drawing.ink_pieces - 1) + " smaller mark(s) left out").c_str() : "");
+  if (drawing.skeleton_pixels > drawing.path_pixels)
+    std::printf("left out:   %d pixels of the thinned stroke off the path (spurs, a crossing's short cut)\n",
+                drawing.skeleton_pixels - drawing.path_pixels);
   std::printf("curve:      %zu samples at %s Hz, 2D in %s:%s's chain-root frame\n", drawing.curve.points.size(),
               retarget::float_text(static_cast<float>(options.fps)).c_str(), options.model.skeleton.c_str(), options.model.chain.c_str());
   std::printf("wrote:      %s\nnext:       crowd curve vectorize %s -o CURVE.json%s\n", cli.output.c_str(), cli.output.c_str(),
@@ -209,21 +222,53 @@ int run_drawing(const AcquireCli& cli) {
   return kExitSuccess;
 }
 
+// Annotated frames of an earlier, longer run into the same folder would read as part of this
+// one: after the commit, the folder holds this run's track_*.png and nothing else of that name.
+void commit_preview(OutputFolder& preview, const std::set<std::string>& written) {
+  preview.commit();
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(preview.path(), error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with("track_") && name.ends_with(".png") && !written.contains(name) && entry.is_regular_file(error))
+      std::filesystem::remove(entry.path(), error);
+  }
+}
+
 int run_acquire(const AcquireCli& cli) {
   if (cli.image.empty() == cli.input.empty())
     throw InputError(cli.image.empty() ? "expected INPUT (a folder of frames or a video), or --image DRAWING.png"
                                        : "INPUT and --image: give one of them");
-  if (!cli.image.empty()) return run_drawing(cli);
+  check_output_file(cli.output, "-o");
+  if (!cli.image.empty()) {
+    // Options of tracking mean nothing for a drawing: refusing them says so, instead of a
+    // curve the user believes used them.
+    for (const auto& [given, option] : std::initializer_list<std::pair<bool, const char*>>{
+             {!cli.scene.empty(), "--scene"}, {!cli.preview.empty(), "--preview"}, {!cli.background.empty(), "--background"},
+             {cli.character != 0, "--character"}, {cli.model_position != "0,0,0", "--model-position"},
+             {!cli.camera_position.empty(), "--camera-position"}, {!cli.camera_target.empty(), "--camera-target"},
+             {cli.fov_deg.has_value(), "--fov-deg"}, {!cli.intrinsics.empty(), "--intrinsics"},
+             {!cli.marker_color.empty(), "--marker-color"}})
+      if (given) throw InputError(std::string(option) + ": applies to tracking frames, not to --image");
+    if (same_file(cli.output, cli.image)) throw InputError("-o " + cli.output + ": is the drawing itself");
+    return run_drawing(cli);
+  }
+  if (same_file(cli.output, cli.input)) throw InputError("-o " + cli.output + ": is the input itself");
+  if (!cli.preview.empty() && same_file(cli.preview, cli.input))
+    throw InputError("--preview " + cli.preview + ": is the input folder; annotated frames go into a folder of their own");
+  if (!cli.background.empty() && same_file(cli.output, cli.background))
+    throw InputError("-o " + cli.output + ": is the --background image");
 
   const acquire::CaptureRig rig = make_rig(cli);
   const acquire::AcquireOptions options = make_options(cli, rig);
 
   std::unique_ptr<OutputFolder> preview;
+  std::set<std::string> preview_names;
   if (!cli.preview.empty()) preview = std::make_unique<OutputFolder>(cli.preview);
   const acquire::PreviewSink sink = preview ? acquire::PreviewSink([&](int number, std::span<const unsigned char> png) {
     char name[32];
     std::snprintf(name, sizeof(name), "track_%05d.png", number);
     engine::write_file_atomically(preview->staged(name), png);
+    preview_names.insert(name);
   })
                                             : acquire::PreviewSink();
   std::unique_ptr<Progress> bar;
@@ -244,13 +289,13 @@ int run_acquire(const AcquireCli& cli) {
   } catch (const acquire::LostTrackError&) {
     // No curve, but the annotated frames show the user where and why the track was lost.
     if (bar) bar->finish();
-    if (preview) preview->commit();
+    if (preview) commit_preview(*preview, preview_names);
     throw;
   }
   acquire::Acquisition& result = *acquired;
   if (bar) bar->finish();
   write_curve(result.curve, result.comments, cli.output);
-  if (preview) preview->commit();
+  if (preview) commit_preview(*preview, preview_names);
 
   if (cli.json) {
     nlohmann::ordered_json out;

@@ -7,6 +7,7 @@
 
 #include "retarget/curve_csv.h"
 #include "retarget/input_error.h"
+#include "tools/standard_model.h"
 #include "retarget/skeleton.h"
 
 namespace crowd::tools {
@@ -33,29 +34,6 @@ bool ends_meet(const retarget::RawCurve& curve) {
   return glm::distance(p.back(), p.front()) <= 1.5f * median_step;
 }
 
-// The builtin skeleton's chain; `where` names what asked for it in messages.
-retarget::StandardModel builtin_model(const std::string& skeleton_name, const std::string& chain_name,
-                                      const std::string& where) {
-  retarget::StandardModel model;
-  model.skeleton = skeleton_name;
-  model.chain = chain_name;
-  const auto skeleton = retarget::builtin_skeleton(model.skeleton);
-  if (!skeleton)
-    throw retarget::InputError(where + ": no builtin skeleton '" + model.skeleton +
-                               "' to take bone lengths from (give them in a \"# bone_lengths:\" line)");
-  const auto* chain = skeleton->find_chain(model.chain);
-  if (!chain) throw retarget::InputError(where + ": skeleton " + model.skeleton + " has no chain '" + model.chain + "'");
-  model.bone_lengths = skeleton->chain_bone_lengths(*chain);
-  return model;
-}
-
-retarget::StandardModel standard_model(const std::string& spec) {
-  const auto colon = spec.find(':');
-  if (colon == std::string::npos)
-    throw retarget::InputError("--model " + spec + ": expected SKELETON:CHAIN, e.g. arm2:arm");
-  return builtin_model(spec.substr(0, colon), spec.substr(colon + 1), "--model " + spec);
-}
-
 }  // namespace
 
 retarget::RawCurve read_curve_input(const CurveInputOptions& options) {
@@ -75,12 +53,23 @@ retarget::RawCurve read_curve_input(const CurveInputOptions& options) {
     curve.points.pop_back();
     curve.times.pop_back();
   }
-  if (!options.model.empty())
-    curve.model = standard_model(options.model);
-  else if (curve.model.skeleton.empty())
-    curve.model = standard_model("arm2:arm");
-  else if (curve.model.bone_lengths.empty())
-    curve.model = builtin_model(curve.model.skeleton, curve.model.chain, options.path + ": model");
+  if (!options.model.empty()) {
+    curve.model = standard_model_option(options.model);
+  } else if (curve.model.skeleton.empty()) {
+    curve.model = standard_model_option("arm2:arm");
+  } else if (curve.model.bone_lengths.empty()) {
+    curve.model = builtin_standard_model(curve.model.skeleton, curve.model.chain, options.path + ": model");
+  } else if (const auto builtin = retarget::builtin_skeleton(curve.model.skeleton)) {
+    // Lengths given for a builtin chain must be one per bone of it, or the mapping would pair
+    // the curve with a model of another shape.
+    if (const auto* chain = builtin->find_chain(curve.model.chain)) {
+      const std::size_t bones = builtin->chain_bone_lengths(*chain).size();
+      if (curve.model.bone_lengths.size() != bones)
+        throw retarget::InputError(options.path + ": bone_lengths: expected " + std::to_string(bones) + " lengths, one per bone of " +
+                                   curve.model.skeleton + ":" + curve.model.chain + ", got " +
+                                   std::to_string(curve.model.bone_lengths.size()));
+    }
+  }
   return curve;
 }
 

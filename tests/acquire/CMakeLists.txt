@@ -2,7 +2,7 @@
 # capture scenes as `crowd render` renders them (a ctest fixture renders each once).
 set(acquire_unit_tests
   camera_model_test.cpp capture_rig_test.cpp match_cost_test.cpp effector_tracker_test.cpp foreground_test.cpp
-  frame_sequence_test.cpp drawing_curve_test.cpp acquisition_test.cpp)
+  frame_sequence_test.cpp drawing_curve_test.cpp acquisition_test.cpp marker_candidates_test.cpp)
 add_executable(crowd_acquire_tests ${acquire_unit_tests})
 target_include_directories(crowd_acquire_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(crowd_acquire_tests PRIVATE CROWD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -106,6 +106,36 @@ TEST(Acquisition, ALostTrackIsReportedNotInvented) {
               ThrowsMessage<retarget::InputError>(HasSubstr("synthetic frame 10: the track was lost: no candidate matched for more than 8 frames")));
 }
 
+TEST(Acquisition, RefusesTooFewFramesToLearnABackgroundFrom) {
+  const CaptureRig rig = head_on(480, 360);
+  auto arc = circle_truth(rig, 30).pixels;  // a sixth of the circle, in steps a track can follow
+  arc.resize(5);
+  const FrameSequence five = test::moving_marker(arc, {480, 360}, 9.0, kMarkerBgr);
+  arc.resize(4);
+  const FrameSequence four = test::moving_marker(arc, {480, 360}, 9.0, kMarkerBgr);
+  EXPECT_THAT([&] { (void)acquire_from_sequence(four, nullptr, rig, keyed()); },
+              ThrowsMessage<retarget::InputError>(HasSubstr("synthetic: 4 frames are too few to learn the background from (at least 5)")));
+  // Five is enough.
+  EXPECT_EQ(acquire_from_sequence(five, nullptr, rig, keyed()).matched, 5);
+}
+
+TEST(Acquisition, RefusesMoreUntrackedFramesBeforeTheTrackThanABridgeSpans) {
+  const CaptureRig rig = head_on(480, 360);
+  const cv::Mat background = test::textured_background({480, 360});
+  for (const int absent : {8, 9}) {  // --max-missed 8: 8 frames are left out, 9 are refused
+    FrameSequence sequence = test::moving_marker(circle_truth(rig, 30).pixels, {480, 360}, 9.0, kMarkerBgr);
+    for (int i = 0; i < absent; ++i) background.copyTo(sequence.frames[static_cast<std::size_t>(i)]);
+    if (absent == 8) {
+      const Acquisition got = acquire_from_sequence(sequence, nullptr, rig, keyed());
+      EXPECT_EQ(got.untracked, 8);
+      EXPECT_EQ(got.curve.points.size(), 22u);
+    } else {
+      EXPECT_THAT([&] { (void)acquire_from_sequence(sequence, nullptr, rig, keyed()); },
+                  ThrowsMessage<LostTrackError>(HasSubstr("synthetic frame 0: the effector was not tracked in frames 0-8, before the track")));
+    }
+  }
+}
+
 TEST(Acquisition, ThePreviewShowsEveryFrame) {
   const CaptureRig rig = head_on(480, 360);
   const FrameSequence sequence = test::moving_marker(circle_truth(rig, 16).pixels, {480, 360}, 9.0, kMarkerBgr);

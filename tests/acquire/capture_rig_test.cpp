@@ -66,6 +66,17 @@ TEST(CaptureRig, FromAModelStandsItWhereItIsTold) {
   EXPECT_FALSE(rig.marker_color);
 }
 
+TEST(CaptureRig, RejectsAModelThatDoesNotPlayItsCurveOnItsChainRootPlane) {
+  const retarget::Scene patch = retarget::parse_scene(R"({
+    "characters": {"kinds": [{"name": "m", "skeleton": "arm2", "marker": {},
+                              "target": {"kind": "plane", "center": [0.2, 0, 0.3], "size": [0.4, 0.3]}}],
+                   "list": [{"position": [0, 0, 0]}]},
+    "motion": {"curve": ")" CROWD_SOURCE_DIR R"(/scenes/curves/figure_eight.json"}})",
+                                                        "patch.json");
+  EXPECT_THAT([&] { (void)rig_from_scene(patch, 0, "patch.json"); },
+              ThrowsMessage<retarget::InputError>(HasSubstr("patch.json: kind \"m\" maps the curve onto a plane patch of its own")));
+}
+
 TEST(CaptureRig, RejectsACharacterTheSceneDoesNotHave) {
   EXPECT_THAT([] { (void)rig_from_scene(turned_scene(), 1, "rig.json"); },
               ThrowsMessage<retarget::InputError>(HasSubstr("--character 1: rig.json has 1 character(s)")));

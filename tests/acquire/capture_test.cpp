@@ -18,7 +18,7 @@
 
 #include "acquire/acquisition.h"
 #include "acquire/frame_sequence.h"
-#include "retarget/cusps.h"
+#include "retarget/vector_curve_builder.h"
 #include "retarget/scene.h"
 
 namespace crowd::acquire {
@@ -78,8 +78,27 @@ std::vector<glm::vec3> as_floats(const std::vector<glm::dvec3>& points) {
   return {points.begin(), points.end()};
 }
 
-// Every frame tracked, the RMSE within 1% of the reach, and the cusps (paper III.A) found on the
-// tracked curve where they are on the true path, to one sample.
+// The RawCurve sample index of every cusp vertex of the stored curve `crowd curve vectorize`
+// builds from `curve` with its defaults (k 3, threshold 0.25, D 2% of the bounding-box diagonal).
+std::vector<int> cusp_samples(const retarget::RawCurve& curve) {
+  glm::vec3 low(std::numeric_limits<float>::infinity()), high(-std::numeric_limits<float>::infinity());
+  for (const glm::vec3& p : curve.points) {
+    low = glm::min(low, p);
+    high = glm::max(high, p);
+  }
+  retarget::VectorCurveOptions options;
+  options.vectorize.chord_ratio.k = 3;
+  options.vectorize.chord_ratio.threshold = 0.25f;
+  options.vectorize.distance = 0.02f * glm::distance(low, high);
+  const auto built = retarget::build_vector_curve(curve, options);
+  std::vector<int> cusps;
+  for (const auto& vertex : built.curve.vertices)
+    if (vertex.cusp) cusps.push_back(vertex.source_index);
+  return cusps;
+}
+
+// Every frame tracked, the RMSE within 1% of the reach, and the cusp vertices (paper III.A) of the
+// vectorized result where those of the vectorized true path are, to one sample.
 void expect_faithful(const Acquisition& got, const Capture& c, const std::string& what, int bridged = 0) {
   ASSERT_EQ(got.curve.points.size(), c.truth.size()) << what << ": a frame was lost";
   EXPECT_EQ(got.untracked, 0) << what;
@@ -94,18 +113,23 @@ void expect_faithful(const Acquisition& got, const Capture& c, const std::string
       std::cout << "  frame " << i << ": " << 1000.0 * glm::distance(glm::dvec3(got.curve.points[i]), c.truth[i]) << " mm, px "
                 << got.frames[i].pixel->x << "," << got.frames[i].pixel->y << " truth " << c.truth_pixels[i] << "\n";
 
-  const auto truth = retarget::detect_cusps_chord_ratio(as_floats(c.truth), c.closed, {});
-  const auto tracked = retarget::detect_cusps_chord_ratio(got.curve.points, c.closed, {});
-  ASSERT_FALSE(truth.cusps.empty()) << "the true path has cusps to compare";
-  EXPECT_EQ(tracked.cusps.size(), truth.cusps.size()) << what;
+  // The cusps that matter are those the stored curve keeps: vectorize the true path and the
+  // tracked samples alike and compare the cusp vertices' sample indices.
+  retarget::RawCurve true_curve = got.curve;
+  true_curve.points = as_floats(c.truth);
+  const auto truth = cusp_samples(true_curve);
+  const auto tracked = cusp_samples(got.curve);
+  ASSERT_FALSE(truth.empty()) << "the true path has cusps to compare";
+  EXPECT_EQ(tracked.size(), truth.size()) << what;
   const int n = static_cast<int>(c.truth.size());
-  for (const int cusp : truth.cusps) {
+  for (const int cusp : truth) {
     int nearest = n;
-    for (const int t : tracked.cusps) {
+    for (const int t : tracked) {
       const int d = std::abs(t - cusp);
       nearest = std::min(nearest, c.closed ? std::min(d, n - d) : d);
     }
-    EXPECT_LE(nearest, 1) << what << ": the true cusp at sample " << cusp << " has no tracked cusp within a sample";
+    EXPECT_LE(nearest, 1) << what << ": the true curve's cusp vertex at sample " << cusp
+                          << " has no cusp vertex of the vectorized result within a sample";
   }
 }
 
@@ -173,6 +197,53 @@ TEST_P(CaptureScenes, RejectsADistractorCrossingTheScene) {
   // Out of the arm's reach it is no candidate at all; within it, the cost function keeps it out.
   EXPECT_GE(two, 5) << "the distractor was a candidate while it passed within reach (of " << frames_with_two << " frames it was in)";
   expect_faithful(got, capture_, "a distractor crossing");
+}
+
+// A twin of the marker (same colour, same size) rolling straight across the whole picture and
+// over the effector's own path: at frame `meet` it is on the path, at a point the marker passes
+// at another time. Of every such crossing (any path point, any frame, six headings) that keeps
+// the blobs a marker diameter and 6 px apart in every frame, the one that comes closest to the
+// marker is used: where the marker should be is all that tells them apart.
+FrameSequence with_twin_crossing_the_path(const Capture& c, double& closest_pixels) {
+  const double clear = 4.0 * c.marker_pixels + 6.0;  // centre to centre
+  const int n = static_cast<int>(c.frames.frames.size());
+  const double speed = static_cast<double>(c.frames.width()) / n;
+  struct Crossing {
+    int point = 0, meet = 0;
+    cv::Point2d velocity;
+    double closest = std::numeric_limits<double>::infinity();
+  } best;
+  for (int point = 0; point < n; ++point)
+    for (int meet = 0; meet < n; ++meet)
+      for (int heading = 0; heading < 6; ++heading) {
+        const double angle = heading * CV_PI / 6.0;
+        const cv::Point2d velocity(speed * std::cos(angle), speed * std::sin(angle));
+        double closest = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < n; ++i)
+          closest = std::min(closest, cv::norm(c.truth_pixels[static_cast<std::size_t>(point)] + (i - meet) * velocity -
+                                               c.truth_pixels[static_cast<std::size_t>(i)]));
+        if (closest >= clear && closest < best.closest) best = {point, meet, velocity, closest};
+      }
+  closest_pixels = best.closest;
+  FrameSequence out = c.frames;
+  const auto key = srgb_bgr(*c.rig.marker_color);
+  for (int i = 0; i < n; ++i) {
+    const cv::Point2d centre = c.truth_pixels[static_cast<std::size_t>(best.point)] + (i - best.meet) * best.velocity;
+    cv::circle(out.frames[static_cast<std::size_t>(i)], cv::Point(static_cast<int>(std::lround(centre.x)), static_cast<int>(std::lround(centre.y))),
+               static_cast<int>(std::lround(c.marker_pixels)), cv::Scalar(key[0], key[1], key[2]), cv::FILLED, cv::LINE_AA);
+  }
+  return out;
+}
+
+TEST_P(CaptureScenes, RejectsATwinOfTheMarkerCrossingItsPath) {
+  double closest = 0.0;
+  const FrameSequence frames = with_twin_crossing_the_path(capture_, closest);
+  ASSERT_TRUE(std::isfinite(closest)) << "no crossing keeps the twin clear of the marker";
+  const Acquisition got = acquire_from_sequence(frames, nullptr, capture_.rig, options_for(capture_.rig));
+  int two = 0;
+  for (const auto& f : got.frames) two += f.candidates >= 2 ? 1 : 0;
+  EXPECT_GE(two, 5) << "the twin was a candidate while it crossed the arm's reach";
+  expect_faithful(got, capture_, "a twin crossing the path " + std::to_string(static_cast<int>(closest)) + " px away at the closest");
 }
 
 // A grey card in front of the marker for 5 frames where the path bends most.

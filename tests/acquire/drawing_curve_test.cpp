@@ -114,6 +114,16 @@ TEST(DrawingCurve, AFigureEightIsWalkedStraightThroughItsCrossing) {
   EXPECT_NEAR(walked, drawn, 0.05 * drawn);
 }
 
+TEST(DrawingCurve, RejectsAHatchThatNoOnePathCovers) {
+  cv::Mat paper(kPaper, CV_8UC3, cv::Scalar(235, 240, 245));
+  const cv::Scalar ink(30, 30, 40);
+  for (const int x : {160, 240}) cv::line(paper, {x, 40}, {x, 260}, ink, 5);
+  for (const int y : {110, 190}) cv::line(paper, {80, y}, {320, y}, ink, 5);
+  const auto path = test::scratch_folder("drawing-hatch") / "hatch.png";
+  cv::imwrite(path.string(), paper);
+  EXPECT_THAT([&] { (void)curve_from_drawing(path, {}); }, ThrowsMessage<retarget::InputError>(HasSubstr("hatch.png: the stroke branches")));
+}
+
 TEST(DrawingCurve, RejectsImagesWithoutACurve) {
   const fs::path folder = test::scratch_folder("drawing-bad");
   cv::imwrite((folder / "blank.png").string(), cv::Mat(kPaper, CV_8UC3, cv::Scalar(240, 240, 240)));

@@ -53,7 +53,33 @@ TEST(FrameSequence, RejectsWhatHoldsNoFrames) {
               ThrowsMessage<retarget::InputError>(HasSubstr("clip.mp4: cannot read it as a video")));
   std::ofstream(folder / "frame_1.png") << "not a png";
   EXPECT_THAT([&] { (void)read_frame_sequence(folder); },
-              ThrowsMessage<retarget::InputError>(HasSubstr("frame_1.png: frame: not an image that decodes")));
+              ThrowsMessage<retarget::InputError>(HasSubstr("frame_1.png: not an image that decodes")));
+}
+
+TEST(FrameSequence, RejectsAnUnnumberedFileAmongNumberedFrames) {
+  const fs::path folder = test::scratch_folder("plate");
+  cv::imwrite((folder / "frame_00000.png").string(), shade(10));
+  cv::imwrite((folder / "frame_00001.png").string(), shade(20));
+  cv::imwrite((folder / "plate.png").string(), shade(30));
+  EXPECT_THAT([&] { (void)read_frame_sequence(folder); },
+              ThrowsMessage<retarget::InputError>(AllOf(HasSubstr("plate.png: the other frames are numbered"), HasSubstr("--background"))));
+}
+
+TEST(FrameSequence, RejectsFramesOfAnotherFormatAndReadsGreyAndAlphaAsColour) {
+  const fs::path folder = test::scratch_folder("formats");
+  cv::imwrite((folder / "frame_00000.png").string(), shade(10));
+  cv::imwrite((folder / "frame_00001.png").string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(20)));
+  EXPECT_THAT([&] { (void)read_frame_sequence(folder); },
+              ThrowsMessage<retarget::InputError>(AllOf(HasSubstr("frame_00001.png: the frame is"), HasSubstr("one format"))));
+  const fs::path grey = test::scratch_folder("grey");
+  cv::imwrite((grey / "frame_00000.png").string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(20)));
+  cv::imwrite((grey / "frame_00001.png").string(), cv::Mat(48, 64, CV_16UC1, cv::Scalar(40 * 257)));
+  EXPECT_THROW((void)read_frame_sequence(grey), retarget::InputError);  // 8 and 16 bits mixed
+  const fs::path alpha = test::scratch_folder("alpha");
+  cv::imwrite((alpha / "frame_00000.png").string(), cv::Mat(48, 64, CV_8UC4, cv::Scalar(10, 20, 30, 255)));
+  const FrameSequence sequence = read_frame_sequence(alpha);
+  ASSERT_EQ(sequence.frames.front().type(), CV_8UC3);
+  EXPECT_EQ(sequence.frames.front().at<cv::Vec3b>(0, 0), cv::Vec3b(10, 20, 30));
 }
 
 TEST(FrameSequence, RejectsTwoFilesOfOneFrameNumber) {

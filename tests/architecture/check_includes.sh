@@ -26,12 +26,21 @@ if hits=$(grep -rnE '#\s*include\s*[<"](GLFW/|imgui|backends/imgui)' "$root/engi
   echo "$hits"
   status=1
 fi
-# The headers tools/ includes from acquire/ must not pull OpenCV in either.
-for header in $(grep -rhoE '#\s*include\s*"acquire/[a-z_]+\.h"' "$root/tools" | grep -oE 'acquire/[a-z_]+\.h' | sort -u); do
-  if grep -nE '#\s*include\s*[<"](opencv2/|acquire/(frame_sequence|foreground|marker_candidates|match_cost|effector_tracker|tracking_preview|skeleton_path)\.h)' "$root/$header"; then
-    echo "$header, which tools/ includes, brings OpenCV in"
+# The headers tools/ includes from acquire/ must not pull OpenCV in, directly or through the
+# acquire/ headers they include in turn (followed to the end).
+acquire_includes() { grep -hoE '#\s*include\s*"acquire/[a-z_]+\.h"' "$@" 2>/dev/null | grep -oE 'acquire/[a-z_]+\.h' | sort -u; }
+declare -A seen=()
+pending=($(acquire_includes $(find "$root/tools" -name '*.h' -o -name '*.cpp')))
+while ((${#pending[@]})); do
+  header="${pending[0]}"
+  pending=("${pending[@]:1}")
+  [[ -n "${seen[$header]:-}" ]] && continue
+  seen[$header]=1
+  if grep -nE '#\s*include\s*<opencv2/' "$root/$header"; then
+    echo "$header, which tools/ includes (directly or through another acquire/ header), brings OpenCV in"
     status=1
   fi
+  pending+=($(acquire_includes "$root/$header"))
 done
 if grep -nE 'Vulkan::|glfw|opencv' "$root/retarget/CMakeLists.txt"; then
   echo "crowd_retarget must not link Vulkan, GLFW or OpenCV"

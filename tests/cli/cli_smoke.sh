@@ -467,10 +467,16 @@ PY
     expect_in stderr "blank.png: no curve"; expect_nothing_written none.csv ;;
   acquire_bad_input)
     capture="$source/scenes/capture_arm.json"
-    # One frame: nothing moves.
-    expect_status "$(run render "$capture" -o still --frames 0-0 --size 320x180)" 0
+    # One frame: too few to learn a background from.
+    expect_status "$(run render "$capture" -o single --frames 0-0 --size 320x180)" 0
+    expect_status "$(run acquire single -o raw.csv --scene "$capture" --preview track)" 2
+    expect_in stderr "single: 1 frame is too few to learn the background from (at least 5)"
+    expect_nothing_written raw.csv; expect_nothing_written track
+    # Six copies of one frame: enough to learn from, but nothing moves.
+    mkdir still
+    for i in 0 1 2 3 4 5; do cp single/frame_00000.png "still/frame_0000$i.png"; done
     expect_status "$(run acquire still -o raw.csv --scene "$capture" --preview track)" 2
-    expect_in stderr "still: nothing moves in its 1 frame"
+    expect_in stderr "still: nothing moves in its 6 frames"
     expect_nothing_written raw.csv; expect_nothing_written track
     # Frames of two sizes.
     expect_status "$(run render "$capture" -o sizes --frames 0-1 --size 320x180)" 0
@@ -500,7 +506,30 @@ PY
     # A lost track still leaves the annotated frames that show why (and no curve).
     expect_status "$(run acquire few -o raw.csv --scene "$capture" --gate 0.000001 --max-missed 1 --preview lost)" 2
     expect_in stderr "the track was lost"; expect_nothing_written raw.csv
-    [[ -s lost/track_00000.png ]] || fail "the preview of a lost track was not kept" ;;
+    [[ -s lost/track_00000.png ]] || fail "the preview of a lost track was not kept"
+    # Outputs checked before any work: a missing folder, the input itself, the preview in the input.
+    expect_status "$(run acquire few -o absent/raw.csv --scene "$capture")" 2
+    expect_in stderr "-o absent/raw.csv: no folder"
+    expect_status "$(run acquire few -o few --scene "$capture")" 2; expect_in stderr "-o few: is a folder"
+    expect_status "$(run acquire few -o raw.csv --scene "$capture" --preview few)" 2
+    expect_in stderr "--preview few: is the input folder"; expect_nothing_written raw.csv
+    expect_status "$(run acquire few -o raw.csv --scene "$capture" --camera-position 0,1,1 --camera-target 0,1,1)" 2
+    expect_in stderr "--camera-target: expected a point away from the camera position"
+    expect_status "$(run acquire few -o raw.csv --scene "$capture" --intrinsics 500,500,900,90)" 2
+    expect_in stderr "expected the principal point CX,CY inside the 320x180 frames"
+    expect_status "$(run acquire few -o raw.csv --scene "$capture" --fps 0)" 2; expect_in stderr "--fps: expected"
+    # Tracking options with --image are refused, not ignored.
+    expect_status "$(run acquire --image few/frame_00000.png -o raw.csv --scene "$capture")" 2
+    expect_in stderr "--scene: applies to tracking frames, not to --image"; expect_nothing_written raw.csv
+    # A preview folder of an earlier, longer run keeps none of its frames beyond this run's.
+    : > lost/track_00099.png
+    expect_status "$(run acquire few -o raw.csv --scene "$capture" --preview lost)" 0
+    [[ ! -e lost/track_00099.png && -s lost/track_00005.png ]] || fail "stale annotated frames were left in the preview"
+    # Bone lengths that do not fit the named builtin chain.
+    printf '# model: arm2:arm\n# bone_lengths: 0.3\nx,y\n0,0\n0.1,0\n0.1,0.1\n' > short_model.csv
+    expect_status "$(run curve vectorize short_model.csv -o short.json)" 2
+    expect_in stderr "short_model.csv: bone_lengths: expected 2 lengths, one per bone of arm2:arm, got 1"
+    expect_nothing_written short.json ;;
   view_bad_input)
     expect_status "$(run view --help)" 0; expect_in stdout "--present-mode"; expect_in stdout "--script"
     expect_in stdout "--screenshot"; expect_in stdout "--record-to"

@@ -7,3 +7,6 @@ target_include_directories(crowd_retarget PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(crowd_retarget
   PUBLIC crowd_glm nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE crowd_builtin_data crowd_warnings)
+# Where a scene's relative glTF and BVH paths are looked for after the scene's folder
+# (retarget/kind_asset.h): the shared data beside the source tree, unless CROWD_DATA_DIR says.
+target_compile_definitions(crowd_retarget PRIVATE CROWD_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,6 +14,7 @@
 #include "retarget/character_retarget.h"
 #include "retarget/curve_sampling.h"
 #include "retarget/distribution.h"
+#include "retarget/kind_asset.h"
 #include "retarget/skeleton.h"
 #include "retarget/vector_curve.h"
 
@@ -54,6 +56,9 @@ struct KindSpec {
   TargetSpec target;         // the target surface the curve is mapped onto, its cells, the
                              // reach mode, step 5 (retarget/target_surface.h)
   std::optional<EffectorMarker> marker;  // applied to `skeleton`'s driven effector joints
+  // The file a "bvh:" or "gltf:" skeleton came from (retarget/kind_asset.h), with whatever its
+  // reader kept (a glTF character's mesh); null for skeleton JSON and builtins.
+  std::shared_ptr<const KindAsset> asset;
 };
 
 // A per-limb proportion: every bone of the named chains (not the chain root's own offset) is
@@ -159,6 +164,10 @@ struct RenderSpec {
   float lod_pixels = 12.0f; // characters whose culling sphere projects to a radius below this
                             // (pixels) draw the coarse level of detail; 0: always full detail
   float lod_distant_pixels = 4.0f; // below this, one capsule per character; 0: never
+  // A character of a kind with a skinned mesh draws the mesh when its culling sphere projects to
+  // a radius of at least this (pixels), its capsules below: skinning is the costly level, kept
+  // for the characters large enough to show it. 0: the mesh whenever it is not coarse.
+  float lod_mesh_pixels = 40.0f;
   glm::vec3 background{0.62f, 0.72f, 0.85f}; // linear RGB
 };
 

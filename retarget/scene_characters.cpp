@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <numbers>
 #include <set>
+#include <memory>
+#include <optional>
 #include <sstream>
+#include <system_error>
 
 #include "retarget/input_error.h"
+#include "retarget/kind_asset.h"
 #include "retarget/scene_sections.h"
 #include "retarget/text_file.h"
 #include "scenes/embedded.h"
@@ -20,6 +24,41 @@ constexpr std::string_view kDefaultSkeleton = "humanoid";
 constexpr float kMaxScale = 100.0f;  // overall and limb factors: beyond this a typo, not a giant
 
 // "skeleton": a path ending in .json, relative to the scene's folder, or a builtin name.
+// "gltf:PATH" or "bvh:PATH": the scheme, else empty.
+std::string_view asset_scheme(std::string_view reference) {
+  for (const std::string_view scheme : {"gltf", "bvh"})
+    if (reference.size() > scheme.size() + 1 && reference.starts_with(scheme) && reference[scheme.size()] == ':')
+      return scheme;
+  return {};
+}
+
+// A skeleton from another tool's file: PATH relative to the scene's folder, else to the data
+// folder (retarget/kind_asset.h).
+std::shared_ptr<const KindAsset> resolve_asset(const JsonField& field, std::string_view scheme, const fs::path& scene_path,
+                                               const KindAssetOptions& options) {
+  const fs::path relative(field.as_string().substr(scheme.size() + 1));
+  std::vector<fs::path> tried;
+  if (relative.is_absolute()) {
+    tried.push_back(relative);
+  } else {
+    if (!scene_path.string().starts_with(kBuiltinPrefix)) tried.push_back(scene_path.parent_path() / relative);
+    if (const auto data = asset_data_folder()) tried.push_back(*data / relative);
+  }
+  std::error_code error;
+  for (const fs::path& path : tried)
+    if (fs::is_regular_file(path, error)) {
+      try {
+        return load_kind_asset(std::string(scheme), path, options);
+      } catch (const InputError& e) {
+        field.fail(e.what());
+      }
+    }
+  std::string where;
+  for (const fs::path& path : tried) where += (where.empty() ? "" : " nor ") + path.string();
+  field.fail("no such file: " + (where.empty() ? relative.string() : where) +
+             " (relative paths are looked for beside the scene, then in the data folder, CROWD_DATA_DIR)");
+}
+
 Skeleton resolve_skeleton(const JsonField& field, const fs::path& scene_path) {
   const std::string reference = field.as_string();
   if (reference.ends_with(".json")) {
@@ -29,7 +68,7 @@ Skeleton resolve_skeleton(const JsonField& field, const fs::path& scene_path) {
   }
   if (auto skeleton = builtin_skeleton(reference)) return *std::move(skeleton);
   field.fail("unknown builtin skeleton \"" + reference + "\"; builtin skeletons: " +
-             joined(builtin_skeleton_names()) + " (or give a path ending in .json)");
+             joined(builtin_skeleton_names()) + " (or give a path ending in .json, or gltf:FILE.glb or bvh:FILE.bvh)");
 }
 
 std::vector<std::string> chain_names(const Skeleton& skeleton) {
@@ -58,7 +97,8 @@ EffectorMarker read_marker(const JsonField& field) {
 // one kind per link count, sharing the entry's weight evenly.
 void read_kind(const JsonField& field, const fs::path& scene_path, std::vector<KindSpec>& kinds) {
   field.expect_object(
-      {"skeleton", "name", "weight", "chain", "mirror_chain", "links", "target", "reach", "placement", "marker"});
+      {"skeleton", "name", "weight", "chain", "mirror_chain", "links", "target", "reach", "placement", "marker",
+       "units", "facing_deg", "chains", "limits"});
   const JsonField skeleton_field = field.required("skeleton");
   KindSpec kind;
   if (const auto marker = field.member("marker")) kind.marker = read_marker(*marker);
@@ -78,9 +118,23 @@ void read_kind(const JsonField& field, const fs::path& scene_path, std::vector<K
       low = high = static_cast<int>(links->as_integer(2, 16, "a link count in [2, 16] or {\"min\", \"max\"}"));
     }
     for (int n = low; n <= high; ++n) skeletons.push_back(make_tentacle(n));
+  } else if (const std::string_view scheme = asset_scheme(skeleton_field.as_string()); !scheme.empty()) {
+    KindAssetOptions options;
+    if (const auto units = field.member("units")) options.units = units->as_positive_float();
+    if (const auto facing = field.member("facing_deg"))
+      options.facing_deg = facing->as_float_in(-360.0f, 360.0f);
+    kind.asset = resolve_asset(skeleton_field, scheme, scene_path, options);
+    Skeleton skeleton = kind.asset->skeleton;
+    read_chains_and_limits(field, skeleton);
+    skeletons.push_back(std::move(skeleton));
   } else {
     skeletons.push_back(resolve_skeleton(skeleton_field, scene_path));
   }
+  // Chains, limits and units belong to skeletons from other tools' files, which have none.
+  if (!kind.asset)
+    for (const char* key : {"units", "facing_deg", "chains", "limits"})
+      if (const auto member = field.member(key))
+        member->fail("applies only to a \"gltf:\" or \"bvh:\" skeleton (a skeleton file gives its own)");
   const auto name = field.member("name");
   for (Skeleton& skeleton : skeletons) {
     KindSpec entry = kind;

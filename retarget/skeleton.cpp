@@ -301,16 +301,20 @@ Skeleton parse_skeleton(std::string_view json_text, const std::string& source) {
     skeleton.joints.push_back(std::move(joint));
   }
 
-  if (const auto chains = root.member("chains"))
+  read_chains_and_limits(root, skeleton);
+  return skeleton;
+}
+
+void read_chains_and_limits(const JsonField& object, Skeleton& skeleton) {
+  if (const auto chains = object.member("chains"))
     for (const JsonField& element : chains->elements())
       skeleton.chains.push_back(read_chain(element, skeleton));
 
-  if (const auto limits = root.member("limits")) {
+  if (const auto limits = object.member("limits")) {
     std::vector<int> entry_of(skeleton.joints.size(), -1);
     const std::vector<JsonField> entries = limits->elements();
     for (std::size_t i = 0; i < entries.size(); ++i) read_limit(entries[i], i, entry_of, skeleton);
   }
-  return skeleton;
 }
 
 std::optional<Skeleton> builtin_skeleton(std::string_view name) {

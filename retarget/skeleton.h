@@ -92,6 +92,13 @@ Proportions uniform_proportions(const Skeleton& skeleton, float scale);
 // error messages (a file path or "builtin:humanoid"). Throws InputError on anything malformed.
 Skeleton parse_skeleton(std::string_view json_text, const std::string& source);
 
+class JsonField;
+
+// Reads "chains" and "limits" in the format above from the JSON object `object` and adds them to
+// `skeleton`: for skeletons from other formats (a BVH, a glTF skin), whose chains and limits a
+// scene's kind gives. Errors name the object's fields.
+void read_chains_and_limits(const JsonField& object, Skeleton& skeleton);
+
 // A skeleton shipped inside the binary ("humanoid", ...), or nullopt.
 std::optional<Skeleton> builtin_skeleton(std::string_view name);
 // Names of the shipped skeletons, for error messages and --help.

@@ -168,7 +168,7 @@ TEST(SceneKindsErrors, UnknownSkeletonIsNamedWithFileLineAndColumn) {
   EXPECT_EQ(scene_error("{\"characters\": {\"count\": 2,\n"
                         "  \"kinds\": [{\"skeleton\": \"arm2\"}, {\"skeleton\": \"robot\"}]}}"),
             "s.json:2:48: characters.kinds[1].skeleton: unknown builtin skeleton \"robot\"; builtin skeletons: arm2, "
-            "humanoid, tentacle (or give a path ending in .json)");
+            "humanoid, tentacle (or give a path ending in .json, or gltf:FILE.glb or bvh:FILE.bvh)");
 }
 
 TEST(SceneKindsErrors, SkeletonAndKindsTogetherAreRejected) {

@@ -416,7 +416,7 @@ TEST(ParseSceneErrors, EveryBadValueIsRejected) {
       // skeleton references
       {R"({"characters": {"count": 1, "skeleton": "robot"}})",
        "characters.skeleton: unknown builtin skeleton \"robot\"; builtin skeletons: arm2, humanoid, tentacle (or give "
-       "a path ending in .json)"},
+       "a path ending in .json, or gltf:FILE.glb or bvh:FILE.bvh)"},
       {R"({"characters": {"count": 1, "skeleton": 3}})", "characters.skeleton: expected a string, got 3"},
   };
   for (const auto& [json, message] : cases) {

@@ -17,6 +17,7 @@ file(CHMOD "${CMAKE_BINARY_DIR}/test-runtime" DIRECTORY_PERMISSIONS OWNER_READ O
 add_subdirectory(support)
 add_subdirectory(retarget)
 add_subdirectory(acquire)
+add_subdirectory(assets)
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(viewer)

@@ -187,11 +187,6 @@ void write_curve(const retarget::RawCurve& curve, const std::vector<std::string>
   engine::write_file_atomically(output, retarget::write_curve_csv(curve, comments));
 }
 
-std::string lengths_text(const std::vector<float>& lengths) {
-  std::string text;
-  for (const float l : lengths) text += (text.empty() ? "" : ", ") + retarget::float_text(l);
-  return text;
-}
 
 int run_drawing(const AcquireCli& cli) {
   acquire::DrawingOptions options;
@@ -331,7 +326,7 @@ int run_acquire(const AcquireCli& cli) {
       std::printf("  left out: %s (before the first match or after the last)\n", f.name.c_str());
   std::printf("curve:      %zu samples over %s s, %dD in %s:%s's chain-root frame (bone lengths %s m)\n", curve.points.size(),
               retarget::float_text(curve.times.back()).c_str(), curve.dimension, curve.model.skeleton.c_str(),
-              curve.model.chain.c_str(), lengths_text(curve.model.bone_lengths).c_str());
+              curve.model.chain.c_str(), bone_lengths_text(curve.model.bone_lengths).c_str());
   std::printf("wrote:      %s%s%s\n", cli.output.c_str(), preview ? ", annotated frames in " : "", cli.preview.c_str());
   std::printf("next:       crowd curve vectorize %s -o CURVE.json\n", cli.output.c_str());
   return kExitSuccess;

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "assets/kind_assets.h"
 #include "engine/atomic_file.h"
 #include "engine/vulkan_error.h"
 #include "retarget/input_error.h"
@@ -20,6 +21,10 @@ int main(int argc, char** argv) {
   // which more than doubled frame times of small crowds (LAVAPIPE.md).
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   mallopt(M_TOP_PAD, 64 << 20);
+
+  // Scenes may name skeletons in other tools' files ("bvh:", "gltf:"); retarget/ reads them
+  // through the readers assets/ registers.
+  crowd::assets::register_kind_assets();
 
   using namespace crowd::tools;
   CLI::App app("VectorCrowd: one stored end-effector motion curve, retargeted onto a crowd of differently "

@@ -25,6 +25,7 @@
 #include "retarget/vector_curve_builder.h"
 #include "tools/commands.h"
 #include "tools/curve_figures.h"
+#include "tools/curve_from_bvh.h"
 #include "tools/curve_input.h"
 #include "tools/exit_codes.h"
 #include "tools/frame_range.h"
@@ -357,7 +358,10 @@ Command add_curve_command(CLI::App& app) {
   map->add_flag("--json", map_cli->json,
                 "Print the mapping as one JSON object: every resampled point with its case and reach outcome");
 
+  const Command from_bvh = add_curve_from_bvh_command(*curve);
+
   return {curve, [=] {
+            if (from_bvh.app->parsed()) return from_bvh.run();
             if (vectorize->parsed()) return run_vectorize(*vectorize_cli);
             if (metrics->parsed()) return run_metrics(*metrics_cli);
             if (plot->parsed()) return run_plot(*plot_cli);

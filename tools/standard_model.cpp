@@ -1,5 +1,6 @@
 #include "tools/standard_model.h"
 
+#include "retarget/float_text.h"
 #include "retarget/input_error.h"
 
 namespace crowd::tools {
@@ -18,6 +19,15 @@ retarget::StandardModel builtin_standard_model(const std::string& skeleton_name,
   model.bone_lengths = found->chain_bone_lengths(*chain);
   if (skeleton) *skeleton = *found;
   return model;
+}
+
+std::string bone_lengths_text(const std::vector<float>& lengths) {
+  std::string text;
+  for (const float l : lengths) {
+    if (!text.empty()) text += ", ";
+    text += retarget::float_text(l);
+  }
+  return text;
 }
 
 retarget::StandardModel standard_model_option(const std::string& spec, retarget::Skeleton* skeleton) {

@@ -3,6 +3,7 @@
 // for every command that reads or writes a curve.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "retarget/curve.h"
 #include "retarget/skeleton.h"
@@ -13,6 +14,9 @@ namespace crowd::tools {
 // Throws InputError for an unknown skeleton or chain. `skeleton`, when given, receives the skeleton.
 retarget::StandardModel builtin_standard_model(const std::string& skeleton_name, const std::string& chain_name,
                                                const std::string& where, retarget::Skeleton* skeleton = nullptr);
+
+// "0.3, 0.25": the lengths (m) as the commands print them.
+std::string bone_lengths_text(const std::vector<float>& lengths);
 
 // `--model SKELETON:CHAIN`.
 retarget::StandardModel standard_model_option(const std::string& spec, retarget::Skeleton* skeleton = nullptr);

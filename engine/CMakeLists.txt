@@ -13,10 +13,11 @@ add_library(crowd_engine STATIC
   pipeline.cpp
   png_file.cpp
   render_target.cpp
+  skinned_meshes.cpp
   timestamps.cpp
   validation_messenger.cpp
   vulkan_error.cpp)
 target_include_directories(crowd_engine PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(crowd_engine
   PUBLIC crowd_retarget crowd_shaders Vulkan::Vulkan crowd_glm
-  PRIVATE PkgConfig::STB crowd_warnings)
+  PRIVATE crowd_assets PkgConfig::STB crowd_warnings)

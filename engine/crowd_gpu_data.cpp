@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/packing.hpp>
 
+#include "engine/skinned_meshes.h"
 #include "retarget/curve_sampling.h"
 #include "retarget/ik_two_bone.h"
 #include "retarget/input_error.h"
@@ -116,6 +117,7 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
   CrowdGpuData data;
   const auto& spec = scene.characters;
   std::vector<std::uint32_t> kind_first_joint;
+  std::uint32_t mesh_kinds = 0;
   for (std::size_t k = 0; k < spec.kinds.size(); ++k) {
     const auto& kind = spec.kinds[k];
     const auto& skeleton = kind.skeleton;
@@ -203,6 +205,12 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
         const auto at = std::find(chain.begin(), chain.end(), skeleton.joints[j].parent);
         if (at != chain.end() && (at + 1 == chain.end() || *(at + 1) != static_cast<int>(j))) g.drive_info.z |= 2u;
       }
+    }
+    // A kind with a skinned mesh draws it for near characters (engine/skinned_meshes.h): its
+    // vertices follow every joint's rotation, so the pass tracks them all.
+    if (has_skinned_mesh(kind)) {
+      g.mesh.x = ++mesh_kinds;
+      g.drive_info.z |= 2u;
     }
     data.kinds.push_back(g);
   }

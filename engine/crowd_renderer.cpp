@@ -13,6 +13,7 @@
 #include "engine/commands.h"
 #include "engine/overlay_lines.h"
 #include "engine/pipeline.h"
+#include "engine/skinned_meshes.h"
 #include "engine/vulkan_error.h"
 #include "retarget/input_error.h"
 
@@ -117,6 +118,7 @@ CrowdRenderer::CrowdRenderer(Context& context, const retarget::Scene& scene,
   create_buffers();
   create_pipelines();
   create_descriptors();
+  meshes_ = std::make_unique<SkinnedMeshes>(context, scene, characters, data_.skeleton, set_layout_.get());
   overlays_ = std::make_unique<OverlayLines>(context, set_layout_.get());
   overlays_->set_lines(scene, motion_, characters);
   recorder_ = std::make_unique<CommandRecorder>(context, "crowd.frame");
@@ -285,8 +287,7 @@ void CrowdRenderer::write_frame_uniforms(float seconds, std::uint32_t stage) {
   u.ground_color = glm::vec4(ground.color, ground.size);
   u.grid_color = glm::vec4(ground.grid_color, ground.grid_spacing);
   u.background = glm::vec4(scene_.render.background, 0.0f);
-  u.time = glm::vec4(seconds, scene_.render.lod_pixels,
-                     scene_.render.lod_distant_pixels, 0.0f);
+  u.time = glm::vec4(seconds, scene_.render.lod_pixels, scene_.render.lod_distant_pixels, scene_.render.lod_mesh_pixels);
   u.counts = glm::uvec4(character_count_, scene_.motion.enabled ? 1u : 0u, stage, kCapsulesPerInstance);
   const auto split = [](VkDeviceAddress a) {
     return glm::uvec2(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(a >> 32));
@@ -297,7 +298,9 @@ void CrowdRenderer::write_frame_uniforms(float seconds, std::uint32_t stage) {
   u.addresses[0] = pair(character_buffer_, bone_scale_buffer_);
   u.addresses[1] = pair(drive_buffer_, joints_world_buffer_);
   u.addresses[2] = pair(drive_result_buffer_, capsule_buffer_);
-  u.addresses[3] = pair(joint_rotation_buffer_, joint_rotation_buffer_);
+  u.addresses[3] = glm::uvec4(split(joint_rotation_buffer_.address()), split(meshes_->draw_args_address()));
+  u.addresses[4] = glm::uvec4(split(meshes_->instances_address()), split(meshes_->vertices_address()));
+  u.addresses[5] = glm::uvec4(split(meshes_->joints_address()), split(meshes_->joints_address()));
 }
 
 void CrowdRenderer::record_compute(VkCommandBuffer cmd) {
@@ -314,6 +317,7 @@ void CrowdRenderer::record_compute(VkCommandBuffer cmd) {
   gpu::DrawArgs initial{};
   initial.index_count = kCapsulesPerInstance * 6;
   vkCmdUpdateBuffer(cmd, draw_args_buffer_.get(), 0, sizeof(initial), &initial);
+  meshes_->record_reset(cmd);
   // TRANSFER rather than CLEAR/COPY as the source stage: validation layers 1.3.239 track
   // vkCmdUpdateBuffer as a copy (LAVAPIPE.md).
   memory_barrier(cmd, {VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
@@ -348,6 +352,9 @@ void CrowdRenderer::record(VkCommandBuffer cmd, std::uint32_t slot, bool copy_to
                           nullptr);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, ground_pipeline_.get());
   vkCmdDraw(cmd, 6, 1, 0, 0);
+  meshes_->record_draws(cmd, descriptor_set_);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &descriptor_set_, 0,
+                          nullptr);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, capsule_pipeline_.get());
   vkCmdBindIndexBuffer(cmd, index_buffer_.get(), 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexedIndirect(cmd, draw_args_buffer_.get(), 0, 1, sizeof(gpu::DrawArgs));
@@ -362,6 +369,7 @@ void CrowdRenderer::record(VkCommandBuffer cmd, std::uint32_t slot, bool copy_to
   vkCmdCopyBuffer(cmd, draw_args_buffer_.get(), out.draw_args_readback.get(), 1, &args_copy);
   const VkBufferCopy stats_copy{0, 0, stats_buffer_.size()};
   vkCmdCopyBuffer(cmd, stats_buffer_.get(), out.stats_readback.get(), 1, &stats_copy);
+  meshes_->record_readback(cmd, slot);
   copies_to_host_barrier(cmd);
 }
 
@@ -391,6 +399,7 @@ std::uint64_t CrowdRenderer::device_bytes() const {
                           &draw_args_buffer_, &stats_buffer_})
     total += b->size();
   for (const Slot& slot : slots_) total += slot.draw_args_readback.size() + slot.stats_readback.size();
+  total += meshes_->device_bytes();
   const VkExtent2D extent = target_->extent();
   total += std::uint64_t{extent.width} * extent.height * 4 * 3;  // colour, depth, host copy
   return total;
@@ -471,6 +480,9 @@ FrameResult CrowdRenderer::slot_result(std::uint32_t slot) {
   result.coarse_characters = args.coarse_characters;
   result.distant_characters = args.distant_characters;
   result.capsules_drawn = args.capsule_count;
+  result.skinned_characters = args.skinned_characters;
+  // A capsule impostor is one quad: two triangles.
+  result.triangles = 2ull * args.capsule_count + meshes_->triangles(slot);
   // The subgroups' partial sums, added in index order: the same numbers every run.
   const auto* partials = reinterpret_cast<const gpu::StatsPartial*>(in.stats_readback.mapped());
   double error_sum = 0.0, clamped = 0.0, drives = 0.0, dropped = 0.0, missed = 0.0;

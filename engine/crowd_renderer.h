@@ -1,8 +1,9 @@
 // The crowd frame on the GPU, in one command buffer and one submit:
 //
 //   update args → [transfer→compute] → crowd_pose.comp (retarget, solve, pose, cull, LOD,
-//   capsules, stats) → [compute→indirect/vertex/copy] → ground + one indexed indirect draw of
-//   every visible capsule + overlay lines → copy colour, draw args and stats to the host
+//   capsules, mesh instances, stats) → [compute→indirect/vertex/copy] → ground + contact shadows
+//   and skinned meshes of near glTF characters (engine/skinned_meshes.h) + one indexed indirect
+//   draw of every visible capsule + overlay lines → copy colour, draw args and stats to the host
 //
 // Bones are ray-cast capsule impostors: 4 vertices (one camera-facing quad) per bone, because
 // lavapipe's vertex stage is single-threaded (LAVAPIPE.md). The per-character arrays live in
@@ -50,6 +51,8 @@ struct FrameResult {
   std::uint32_t coarse_characters = 0;  // of those, drawn at the coarse level of detail
   std::uint32_t distant_characters = 0; // of those, drawn as one capsule (the distant level)
   std::uint32_t capsules_drawn = 0;
+  std::uint32_t skinned_characters = 0; // of the visible, drawn as their skinned mesh (near level)
+  std::uint64_t triangles = 0;          // drawn by the capsules (two per impostor) and the meshes
   std::uint64_t drives = 0;             // chains solved this frame
   double mean_error = 0.0;              // effector to target (m), over every solved chain
   double max_error = 0.0;
@@ -162,6 +165,7 @@ class CrowdRenderer {
   mutable Buffer joints_readback_;
   mutable Buffer drive_results_readback_;
   std::unique_ptr<class OverlayLines> overlays_;
+  std::unique_ptr<class SkinnedMeshes> meshes_;
 
   UniqueHandle<VkDescriptorSetLayout> set_layout_;
   UniqueHandle<VkPipelineLayout> pipeline_layout_;

@@ -36,6 +36,7 @@ struct GraphicsPipelineDesc {
   VkCullModeFlags cull_mode = VK_CULL_MODE_NONE;
   bool depth_test = true;
   bool depth_write = true;
+  bool alpha_blend = false;  // source-over blending by the fragment's alpha (ground shadows)
 };
 
 // No vertex input: every shader here pulls its data from storage buffers by gl_VertexIndex.

@@ -93,7 +93,8 @@ GroundSpec read_ground(const JsonField& field) {
 }
 
 RenderSpec read_render(const JsonField& field) {
-  field.expect_object({"width", "height", "frames", "fps", "background", "lod_pixels", "lod_distant_pixels"});
+  field.expect_object({"width", "height", "frames", "fps", "background", "lod_pixels", "lod_distant_pixels",
+                       "lod_mesh_pixels"});
   RenderSpec render;
   const std::string side =
       "an integer in [" + std::to_string(kMinImageSide) + ", " + std::to_string(kMaxImageSide) + "]";
@@ -114,6 +115,7 @@ RenderSpec read_render(const JsonField& field) {
   if (const auto fps = field.member("fps")) render.fps = fps->as_positive_float();
   if (const auto lod = field.member("lod_pixels")) render.lod_pixels = lod->as_float_in(0.0f, 10000.0f);
   if (const auto lod = field.member("lod_distant_pixels")) render.lod_distant_pixels = lod->as_float_in(0.0f, 10000.0f);
+  if (const auto lod = field.member("lod_mesh_pixels")) render.lod_mesh_pixels = lod->as_float_in(0.0f, 10000.0f);
   if (const auto background = field.member("background")) render.background = background->as_color();
   return render;
 }

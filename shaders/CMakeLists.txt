@@ -10,7 +10,11 @@ set(CROWD_SHADER_SOURCES
   ground.frag
   layout_probe.comp
   overlay_line.vert
-  overlay_line.frag)
+  overlay_line.frag
+  mesh.vert
+  mesh.frag
+  shadow.vert
+  shadow.frag)
 
 set(spv_dir "${CMAKE_CURRENT_BINARY_DIR}/spv")
 set(spv_files "")

@@ -7,7 +7,8 @@
 //      hold the last reachable target), solve the chain (two-bone or FABRIK with limits), and
 //      record target, error, mapping case and reach outcome;
 //   3. forward kinematics around the solved chains, to world space;
-//   4. frustum culling, level of detail, capsule instances and indirect draw arguments;
+//   4. frustum culling, level of detail, capsule instances and indirect draw arguments; a near
+//      character of a kind with a skinned mesh is listed for its kind's mesh draw instead;
 //   5. the effector-error statistics, reduced per subgroup (no barrier: on lavapipe a barrier
 //      turns every invocation into a coroutine with its own stack, which cost more than the
 //      rest of the pass), one partial per subgroup, summed by the host in a fixed order.
@@ -87,7 +88,7 @@ void main() {
   CharacterGpu character;
   KindGpu kind;
   uint first = 0u, joint_count = 0u, base = 0u, bones = 0u;
-  bool visible = false, coarse = false, distant = false, rotations = false;
+  bool visible = false, coarse = false, distant = false, skinned = false, rotations = false;
   float cy = 1.0, sy = 0.0;  // cos and sin of the character's heading
   Vec4Array joint_rotations = Vec4Array(frame.addresses[3].xy);
   CharacterArray character_array = CharacterArray(frame.addresses[0].xy);
@@ -217,7 +218,8 @@ void main() {
     float pixels = radius / distance * frame.camera_position.w;
     distant = visible && pixels < frame.time.z;
     coarse = visible && !distant && pixels < frame.time.y;
-    bones = !visible ? 0u : distant ? 1u : coarse ? kind.joints.w : joint_count - 1u;
+    skinned = visible && !distant && !coarse && kind.mesh.x != 0u && pixels >= frame.time.w;
+    bones = !visible ? 0u : distant ? 1u : coarse ? kind.joints.w : skinned ? 0u : joint_count - 1u;
   }
 
   // The subgroup reserves its capsules with one atomic instead of one per character: on
@@ -227,9 +229,11 @@ void main() {
   uint visible_count = subgroupAdd(visible ? 1u : 0u);
   uint coarse_count = subgroupAdd(coarse ? 1u : 0u);
   uint distant_count = subgroupAdd(distant ? 1u : 0u);
+  uint skinned_count = subgroupAdd(skinned ? 1u : 0u);
   uint subgroup_first = 0u;
-  if (subgroupElect() && subgroup_bones > 0u) {
+  if (subgroupElect() && subgroup_bones + skinned_count > 0u) {
     subgroup_first = atomicAdd(draw_args.capsule_count, subgroup_bones);
+    atomicAdd(draw_args.skinned_characters, skinned_count);
     atomicAdd(draw_args.visible_characters, visible_count);
     atomicAdd(draw_args.coarse_characters, coarse_count);
     atomicAdd(draw_args.distant_characters, distant_count);
@@ -257,7 +261,7 @@ void main() {
         body.pad0 = 0u;
         capsule_array.capsules[first_capsule] = body;
       }
-      for (uint j = 1u; j < joint_count && !distant; ++j) {
+      for (uint j = 1u; j < joint_count && !distant && !skinned; ++j) {
         SkeletonJoint joint = skeleton[first + j];
         if (coarse && joint.lod_bone == 0u) continue;
         uint parent = uint(coarse ? joint.coarse_parent : joint.parent);
@@ -279,6 +283,16 @@ void main() {
         ++written;
       }
     }
+  }
+
+  // A near skinned character joins its kind's mesh draw (and that draw's ground shadows). Few
+  // characters are near, so one atomic each costs little.
+  if (skinned) {
+    MeshDrawArgsArray mesh_args = MeshDrawArgsArray(frame.addresses[3].zw);
+    uint m = kind.mesh.x - 1u;
+    uint slot = atomicAdd(mesh_args.draws[m].instance_count, 1u);
+    atomicAdd(mesh_args.draws[m].shadow_instance_count, 1u);
+    UintArray(frame.addresses[4].xy).values[mesh_args.draws[m].first_instance + slot] = c;
   }
 
   // 5. Statistics.

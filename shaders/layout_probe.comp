@@ -15,6 +15,9 @@ layout(set = 0, binding = 6, std430) buffer ProbeResults { DriveResultGpu probe_
 layout(set = 0, binding = 7, std430) buffer ProbeStats { StatsPartial probe_stats[]; };
 layout(set = 0, binding = 8, std430) buffer ProbeCapsules { CapsuleInstance probe_capsules[]; };
 layout(set = 0, binding = 9, std430) buffer ProbeDrawArgs { DrawArgs probe_draw_args[]; };
+layout(set = 0, binding = 10, std430) buffer ProbeMeshVertices { MeshVertex probe_mesh_vertices[]; };
+layout(set = 0, binding = 11, std430) buffer ProbeMeshJoints { MeshJoint probe_mesh_joints[]; };
+layout(set = 0, binding = 12, std430) buffer ProbeMeshDrawArgs { MeshDrawArgs probe_mesh_draw_args[]; };
 
 void main() {
   // Touch every block so no compiler may drop one.
@@ -26,4 +29,7 @@ void main() {
   probe_stats[0].values.x = probe_results[0].error;
   probe_capsules[0].radius = probe_stats[0].values.x;
   probe_draw_args[0].index_count = uint(probe_capsules[0].radius);
+  probe_mesh_vertices[0].joints = probe_draw_args[0].index_count;
+  probe_mesh_joints[0].scale_joint = probe_mesh_vertices[0].joints;
+  probe_mesh_draw_args[0].index_count = probe_mesh_joints[0].scale_joint;
 }

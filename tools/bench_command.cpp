@@ -199,6 +199,8 @@ Point measure(const std::string& sweep, const retarget::Scene& scene, engine::Co
   v["gpu_pose_instances_ms"] = std::max(0.0, stage_median[3] - stage_median[2]);
   v["characters_drawn"] = last.visible_characters;
   v["capsules_drawn"] = last.capsules_drawn;
+  v["skinned_characters_drawn"] = last.skinned_characters;
+  v["triangles_drawn"] = last.triangles;
   v["chains"] = drive_results.size();
   v["ik_iterations"] = iterations;
   v["characters_per_second"] = compute_s > 0 ? static_cast<double>(characters.size()) / compute_s : 0.0;
@@ -233,7 +235,8 @@ const char* kCsvColumns[] = {"frame_wall_ms_median", "frame_wall_ms_p95", "gpu_c
                              "gpu_rest_pose_ms", "gpu_mapping_ms", "gpu_ik_ms", "gpu_pose_instances_ms",
                              "gpu_render_ms_median", "characters_per_second", "solves_per_second",
                              "bone_iterations_per_second", "cpu_reference_ms_1_thread", "cpu_reference_ms_all_threads",
-                             "gpu_memory_mib", "process_peak_rss_mib"};
+                             "gpu_memory_mib", "process_peak_rss_mib", "characters_drawn", "skinned_characters_drawn",
+                             "triangles_drawn"};
 
 std::string csv_of(const std::vector<Point>& points) {
   std::string out = "sweep,characters,joints,status";

@@ -58,11 +58,15 @@ struct FrameUniforms {
   CROWD_ALIGN16 vec4 background;      // linear RGB the ground fades into at its edge, w unused
   CROWD_ALIGN16 vec4 time;            // x: scene time (s); y, z: level-of-detail thresholds (pixels
                                       // of projected bounding radius) below which a character is
-                                      // drawn coarse (its LOD bones), distant (one capsule)
+                                      // drawn coarse (its LOD bones), distant (one capsule); w: at
+                                      // or above which a mesh kind's character is skinned
   CROWD_ALIGN16 uvec4 counts;         // x characters, y motion on (0/1), z unused, w bones per draw instance
   // 64-bit device addresses as (low, high) pairs: [0] characters, bone scales; [1] drives,
-  // world joints; [2] drive results, capsules; [3] joint rotations, unused.
-  CROWD_ALIGN16 uvec4 addresses[4];
+  // world joints; [2] drive results, capsules; [3] joint rotations, skinned-mesh draw arguments
+  // (MeshDrawArgs per mesh kind); [4] skinned-mesh instances (a character index per drawn
+  // instance), mesh vertices (MeshVertex); [5] mesh joints (MeshJoint per skeleton-table joint),
+  // unused.
+  CROWD_ALIGN16 uvec4 addresses[6];
 };
 
 // A motion surface (retarget/motion_surface.h) as the GPU reads it.
@@ -122,6 +126,9 @@ struct KindGpu {
   CROWD_ALIGN16 vec4 source_grid[CROWD_MAX_DRIVES];
   CROWD_ALIGN16 uvec4 grid_cells;  // x, y columns and rows of drive 0; z, w of drive 1
   CROWD_ALIGN16 uvec4 reach_mode;  // x, y per drive: 0 clamp (also after a fit), 1 drop; zw unused
+  CROWD_ALIGN16 uvec4 mesh;        // x: 1 + the kind's skinned mesh (its MeshDrawArgs), drawn for
+                                   // characters at the near level of detail; 0: capsules only.
+                                   // yzw unused
 };
 
 // One character: where it stands, how it looks, where its data lives.
@@ -199,10 +206,54 @@ struct DrawArgs {
   uint capsule_count;      // bones written this frame
   uint coarse_characters;  // visible characters drawn at the coarse level of detail
   uint distant_characters; // visible characters drawn as one capsule (the distant level)
+  uint skinned_characters; // visible characters drawn as their skinned mesh (the near level)
+  uint pad1;
+  uint pad2;
+};
+
+// One vertex of a skinned mesh (assets/gltf_character.h) in its kind's rest pose at scale 1,
+// character frame. A vertex follows up to four joints: p_j + R_j · (s_j · (v − rest_j)), blended by
+// its weights (linear blend skinning; R_j the joint's rotation from rest, s_j its bone scale).
+struct MeshVertex {
+  CROWD_ALIGN16 vec3 position;  // m
+  float u;                      // texture coordinates
+  CROWD_ALIGN16 vec3 normal;
+  float v;
+  CROWD_ALIGN16 vec4 color;     // linear RGBA, the material's base colour
+  CROWD_ALIGN16 vec4 weights;   // sum 1
+  uint joints;                  // four joint indices within the kind, 8 bits each (x in the low byte)
   uint pad0;
   uint pad1;
   uint pad2;
 };
+
+// Per joint of the skeleton table (SkeletonJoint's index): where the joint stands at rest and
+// scale 1 (character frame), and which joint's bone scale scales the skin around it (the bone
+// leaving it, so an upper arm's skin grows with the upper arm).
+struct MeshJoint {
+  CROWD_ALIGN16 vec3 rest_position;
+  uint scale_joint;  // within the kind
+};
+
+// One skinned mesh kind's draws: vkCmdDrawIndexedIndirect arguments for the mesh, then
+// vkCmdDrawIndirect arguments for the characters' ground shadows (at byte 20), filled by the
+// compute pass (instance counts) from what the host resets every frame.
+struct MeshDrawArgs {
+  uint index_count;
+  uint instance_count;
+  uint first_index;
+  int vertex_offset;
+  uint first_instance;         // this kind's first slot in the mesh-instance array
+  uint shadow_vertex_count;    // 6: one ground quad
+  uint shadow_instance_count;
+  uint shadow_first_vertex;
+  uint shadow_first_instance;
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
+
+#define CROWD_MESH_DRAW_ARGS_SHADOW_OFFSET 20
 
 #ifdef __cplusplus
 }  // namespace crowd::gpu

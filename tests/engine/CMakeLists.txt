@@ -4,6 +4,7 @@ add_executable(crowd_engine_tests
   crowd_renderer_test.cpp
   determinism_test.cpp
   shipped_scenes_test.cpp
+  skinned_mesh_test.cpp
   file_output_test.cpp
   golden_image_test.cpp
   image_compare.cpp
@@ -12,6 +13,6 @@ add_executable(crowd_engine_tests
 target_include_directories(crowd_engine_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(crowd_engine_tests PRIVATE CROWD_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
   CROWD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(crowd_engine_tests PRIVATE crowd_engine crowd_gpu_test_main crowd_warnings)
+target_link_libraries(crowd_engine_tests PRIVATE crowd_engine crowd_assets crowd_gpu_test_main crowd_warnings)
 gtest_discover_tests(crowd_engine_tests TEST_PREFIX "engine."
   DISCOVERY_TIMEOUT 60)

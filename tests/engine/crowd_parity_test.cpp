@@ -20,6 +20,7 @@
 #include "retarget/crowd_motion.h"
 #include "retarget/scene.h"
 #include "tests/engine/gpu_test_support.h"
+#include "tests/engine/shared_data.h"
 
 namespace {
 
@@ -241,6 +242,22 @@ TEST(CrowdParity, JointsHangingOffASolvedChainFollowItsRotations) {
     "motion": {"curve": "curve.json", "phase_s": {"min": 0, "max": 2}}})";
   const Scene scene = crowd::retarget::load_scene(folder / "scene.json");
   expect_parity(scene);
+}
+
+TEST(CrowdParity, SkinnedGltfCharactersWithEveryJointTurned) {
+  // The compute pass tracks every joint's rotation for a kind with a skinned mesh (the vertex
+  // shader skins from them); the joints it places are still the CPU reference's.
+  if (!crowd::test::shared_data_present()) GTEST_SKIP() << "no data folder with the glTF characters (../shared/data or CROWD_DATA_DIR)";
+  const ParityReport report = expect_parity(scene_from(R"({"count": 1000, "kinds": [
+      {"skeleton": "gltf:characters/CesiumMan.glb", "facing_deg": 90,
+       "chains": [{"name": "right_arm", "joints": ["node13", "node14", "node15"], "pole": [0, 0, -1]},
+                  {"name": "left_arm", "joints": ["node16", "node17", "node18"], "pole": [0, 0, -1]}],
+       "chain": "right_arm", "mirror_chain": "left_arm"},
+      {"skeleton": "gltf:characters/Fox.glb", "units": 0.01,
+       "chains": [{"name": "tail", "joints": ["b_Tail01_012", "b_Tail02_013", "b_Tail03_014"], "pole": [0, 1, 0]}],
+       "chain": "tail"}],
+    "scale": {"min": 0.7, "max": 1.3}, "facing_jitter_deg": 180})"));
+  EXPECT_GT(report.joints_compared, 1000u * 19u);
 }
 
 TEST(CrowdParity, AWrongShaderInputIsCaught) {

@@ -1,5 +1,7 @@
 // Golden images of the shipped scenes default, paper_arms and tentacles at fixed frames (640x360
-// so the files stay small), each rendered with validation and synchronization validation on.
+// so the files stay small), each rendered with validation and synchronization validation on;
+// and of the skinned glTF crowd and the foxes where the data folder with their characters is
+// (elsewhere they skip).
 //
 // Tolerance: a pixel differs when a channel is off by more than 2/255, and at most 0.5% of pixels
 // may differ (LAVAPIPE.md: same Mesa/LLVM/vector width is byte-identical; across vector widths a
@@ -17,6 +19,7 @@
 #include "retarget/crowd.h"
 #include "retarget/scene.h"
 #include "tests/engine/gpu_test_support.h"
+#include "tests/engine/shared_data.h"
 #include "tests/engine/image_compare.h"
 
 namespace {
@@ -53,6 +56,9 @@ class GoldenImage : public ::testing::TestWithParam<GoldenCase> {};
 TEST_P(GoldenImage, MatchesTheStoredFrame) {
   const GoldenCase golden_case = GetParam();
   const std::string stem = std::string(golden_case.scene) + "_frame" + std::to_string(golden_case.frame);
+  if (crowd::test::scene_uses_assets(kScenesDir / (std::string(golden_case.scene) + ".json")) &&
+      !crowd::test::shared_data_present())
+    GTEST_SKIP() << golden_case.scene << " reads its characters from the data folder, which is not here";
   auto log = std::make_shared<crowd::engine::ValidationLog>();
   crowd::engine::RgbaImage image;
   std::string device, driver;
@@ -97,7 +103,8 @@ TEST_P(GoldenImage, MatchesTheStoredFrame) {
 
 INSTANTIATE_TEST_SUITE_P(ShippedScenes, GoldenImage,
                          ::testing::Values(GoldenCase{"default", 12}, GoldenCase{"paper_arms", 20},
-                                           GoldenCase{"tentacles", 20}),
+                                           GoldenCase{"tentacles", 20}, GoldenCase{"gltf_crowd", 20},
+                                           GoldenCase{"fox_tails", 10}),
                          [](const ::testing::TestParamInfo<GoldenCase>& param) {
                            return std::string(param.param.scene) + "_frame" + std::to_string(param.param.frame);
                          });

@@ -12,6 +12,7 @@
 #include "retarget/crowd.h"
 #include "retarget/scene.h"
 #include "tests/engine/gpu_test_support.h"
+#include "tests/engine/shared_data.h"
 
 namespace {
 
@@ -26,11 +27,13 @@ std::vector<std::string> shipped_scenes() {
 class ShippedScene : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedScene, RendersCleanlyUnderValidation) {
+  const auto path = std::filesystem::path(CROWD_SOURCE_DIR) / "scenes" / (GetParam() + ".json");
+  if (crowd::test::scene_uses_assets(path) && !crowd::test::shared_data_present())
+    GTEST_SKIP() << GetParam() << " reads characters or mocap from the data folder, which is not here (../shared/data or CROWD_DATA_DIR)";
   auto log = std::make_shared<crowd::engine::ValidationLog>();
   {
     auto context = crowd::test::validated_context(log);
-    const auto scene =
-        crowd::retarget::load_scene(std::filesystem::path(CROWD_SOURCE_DIR) / "scenes" / (GetParam() + ".json"));
+    const auto scene = crowd::retarget::load_scene(path);
     const auto characters = crowd::retarget::generate_crowd(scene.characters, scene.seed, scene.motion);
     crowd::engine::CrowdRenderer renderer(*context, scene, characters, {160, 90});
     for (const int frame : {scene.render.first_frame, scene.render.first_frame + 5}) {

@@ -66,7 +66,7 @@ TEST(SharedLayout, SkeletonJoint) {
 TEST(SharedLayout, KindGpu) {
   expect_layout("KindGpu", sizeof(crowd::gpu::KindGpu),
                 {CROWD_MEMBER(KindGpu, joints), CROWD_MEMBER(KindGpu, chains), CROWD_MEMBER(KindGpu, drive_info), CROWD_MEMBER(KindGpu, pole), CROWD_MEMBER(KindGpu, silhouette),
-                 CROWD_MEMBER(KindGpu, source_grid), CROWD_MEMBER(KindGpu, grid_cells), CROWD_MEMBER(KindGpu, reach_mode)});
+                 CROWD_MEMBER(KindGpu, source_grid), CROWD_MEMBER(KindGpu, grid_cells), CROWD_MEMBER(KindGpu, reach_mode), CROWD_MEMBER(KindGpu, mesh)});
 }
 
 TEST(SharedLayout, CharacterGpu) {
@@ -104,10 +104,38 @@ TEST(SharedLayout, DrawArgs) {
                  CROWD_MEMBER(DrawArgs, first_index), CROWD_MEMBER(DrawArgs, vertex_offset),
                  CROWD_MEMBER(DrawArgs, first_instance), CROWD_MEMBER(DrawArgs, visible_characters),
                  CROWD_MEMBER(DrawArgs, capsule_count), CROWD_MEMBER(DrawArgs, coarse_characters),
-                 CROWD_MEMBER(DrawArgs, distant_characters), CROWD_MEMBER(DrawArgs, pad0), CROWD_MEMBER(DrawArgs, pad1),
+                 CROWD_MEMBER(DrawArgs, distant_characters), CROWD_MEMBER(DrawArgs, skinned_characters), CROWD_MEMBER(DrawArgs, pad1),
                  CROWD_MEMBER(DrawArgs, pad2)});
   // The indirect command must be a prefix that Vulkan reads as VkDrawIndexedIndirectCommand.
   EXPECT_EQ(offsetof(crowd::gpu::DrawArgs, first_instance), offsetof(VkDrawIndexedIndirectCommand, firstInstance));
+}
+
+TEST(SharedLayout, MeshVertex) {
+  expect_layout("MeshVertex", sizeof(crowd::gpu::MeshVertex),
+                {CROWD_MEMBER(MeshVertex, position), CROWD_MEMBER(MeshVertex, u), CROWD_MEMBER(MeshVertex, normal),
+                 CROWD_MEMBER(MeshVertex, v), CROWD_MEMBER(MeshVertex, color), CROWD_MEMBER(MeshVertex, weights),
+                 CROWD_MEMBER(MeshVertex, joints), CROWD_MEMBER(MeshVertex, pad0), CROWD_MEMBER(MeshVertex, pad1),
+                 CROWD_MEMBER(MeshVertex, pad2)});
+}
+
+TEST(SharedLayout, MeshJoint) {
+  expect_layout("MeshJoint", sizeof(crowd::gpu::MeshJoint),
+                {CROWD_MEMBER(MeshJoint, rest_position), CROWD_MEMBER(MeshJoint, scale_joint)});
+}
+
+TEST(SharedLayout, MeshDrawArgs) {
+  expect_layout("MeshDrawArgs", sizeof(crowd::gpu::MeshDrawArgs),
+                {CROWD_MEMBER(MeshDrawArgs, index_count), CROWD_MEMBER(MeshDrawArgs, instance_count),
+                 CROWD_MEMBER(MeshDrawArgs, first_index), CROWD_MEMBER(MeshDrawArgs, vertex_offset),
+                 CROWD_MEMBER(MeshDrawArgs, first_instance), CROWD_MEMBER(MeshDrawArgs, shadow_vertex_count),
+                 CROWD_MEMBER(MeshDrawArgs, shadow_instance_count), CROWD_MEMBER(MeshDrawArgs, shadow_first_vertex),
+                 CROWD_MEMBER(MeshDrawArgs, shadow_first_instance), CROWD_MEMBER(MeshDrawArgs, pad0),
+                 CROWD_MEMBER(MeshDrawArgs, pad1), CROWD_MEMBER(MeshDrawArgs, pad2)});
+  // Both indirect commands must be where Vulkan reads them: the mesh's at 0, the shadows' at 20.
+  EXPECT_EQ(offsetof(crowd::gpu::MeshDrawArgs, first_instance), offsetof(VkDrawIndexedIndirectCommand, firstInstance));
+  EXPECT_EQ(offsetof(crowd::gpu::MeshDrawArgs, shadow_vertex_count), std::size_t{CROWD_MESH_DRAW_ARGS_SHADOW_OFFSET});
+  EXPECT_EQ(offsetof(crowd::gpu::MeshDrawArgs, shadow_first_instance) - CROWD_MESH_DRAW_ARGS_SHADOW_OFFSET,
+            offsetof(VkDrawIndirectCommand, firstInstance));
 }
 
 TEST(SharedLayout, EveryEmbeddedShaderIsValidSpirv) {

@@ -2,7 +2,8 @@
 add_library(crowd_gpu_test_main STATIC gpu_test_main.cpp)
 target_compile_definitions(crowd_gpu_test_main PRIVATE CROWD_BUILD_DIR="${CMAKE_BINARY_DIR}"
                                                         CROWD_LAVAPIPE_ICD="${CROWD_LAVAPIPE_ICD}")
-target_link_libraries(crowd_gpu_test_main PUBLIC GTest::gtest)
+target_include_directories(crowd_gpu_test_main PRIVATE "${PROJECT_SOURCE_DIR}")
+target_link_libraries(crowd_gpu_test_main PUBLIC GTest::gtest PRIVATE crowd_assets)
 
 # AddressSanitizer builds: LeakSanitizer reports false leaks because the Vulkan loader dlcloses
 # the driver before the report; preloading this shim (dlclose does nothing) keeps the symbols.

@@ -3,7 +3,8 @@
 //   lavapipe only (VK_DRIVER_FILES), 256-bit vectors (byte-stable golden images), a private
 //   XDG_RUNTIME_DIR, and a Mesa shader cache in the build tree.
 // Variables already set are kept. CROWD_TEST_ANY_DEVICE=1 leaves the driver choice to the loader,
-// to run the suite on a real GPU.
+// to run the suite on a real GPU. Scenes with "gltf:" and "bvh:" kinds are read as the `crowd`
+// command reads them (assets/kind_assets.h).
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -11,6 +12,8 @@
 #include <sys/stat.h>
 
 #include <gtest/gtest.h>
+
+#include "assets/kind_assets.h"
 
 int main(int argc, char** argv) {
   const std::string build = CROWD_BUILD_DIR;
@@ -24,6 +27,7 @@ int main(int argc, char** argv) {
   setenv("XDG_RUNTIME_DIR", runtime.c_str(), 0);
   setenv("MESA_SHADER_CACHE_DIR", (build + "/mesa-shader-cache").c_str(), 0);
   setenv("CROWD_TEST_OUTPUT_DIR", (build + "/test-output").c_str(), 0);
+  crowd::assets::register_kind_assets();
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }

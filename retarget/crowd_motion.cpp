@@ -120,11 +120,18 @@ void pose_character(const CrowdMotion& motion, const Character& character, std::
 void pose_character(const CrowdMotion& motion, const Character& character, std::span<const CharacterRetarget> retargets,
                     std::span<const glm::vec3> offsets, float seconds, std::span<glm::vec3> joints_world,
                     std::span<DrivePose> drives, PoseScratch& scratch) {
+  pose_character(motion, character, retargets, offsets, seconds, joints_world, {}, drives, scratch);
+}
+
+void pose_character(const CrowdMotion& motion, const Character& character, std::span<const CharacterRetarget> retargets,
+                    std::span<const glm::vec3> offsets, float seconds, std::span<glm::vec3> joints_world,
+                    std::span<glm::quat> joint_rotations, std::span<DrivePose> drives, PoseScratch& scratch) {
   const Scene& scene = motion.scene();
   const Skeleton& skeleton = scene.characters.kinds.at(static_cast<std::size_t>(character.kind)).skeleton;
   const auto specs = motion.drives(character.kind);
   if (joints_world.size() != skeleton.joints.size() || drives.size() != specs.size() ||
-      retargets.size() != specs.size() || offsets.size() != skeleton.joints.size())
+      retargets.size() != specs.size() || offsets.size() != skeleton.joints.size() ||
+      (!joint_rotations.empty() && joint_rotations.size() != skeleton.joints.size()))
     throw std::invalid_argument("pose_character: spans do not fit the character's kind");
   const std::size_t n = skeleton.joints.size();
   // character_to_world with the heading's cosine and sine taken once (the same operations).
@@ -170,6 +177,7 @@ void pose_character(const CrowdMotion& motion, const Character& character, std::
     if (!scratch.turned[j] && parent >= 0) global[j] = global[p];
   }
   for (std::size_t j = 0; j < n; ++j) joints_world[j] = to_world(local[j]);
+  if (!joint_rotations.empty()) std::copy(global.begin(), global.end(), joint_rotations.begin());
 }
 
 }  // namespace crowd::retarget

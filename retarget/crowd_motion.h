@@ -90,6 +90,18 @@ void pose_character(const CrowdMotion& motion, const Character& character, std::
                     std::span<const glm::vec3> rest_offsets, float seconds, std::span<glm::vec3> joints_world,
                     std::span<DrivePose> drives, PoseScratch& scratch);
 
+// The same, also giving every joint's global rotation (size = joint count; empty: not wanted):
+// the rotation from the rest pose to the posed joint frame, in the character frame (the
+// character's yaw not applied), the frame the joint's children hang in. In the character frame,
+// joint j's child k sits at joint j plus rotation[j] · rest_offsets[k] (to float rounding), so the
+// local rotation inverse(rotation[parent]) · rotation[j] and the rest offsets reproduce the pose
+// by forward kinematics. A joint no chain turns has its parent's rotation (the root: identity);
+// a chain's end effector has the rotation of the chain's last bone. Positions and drives are the
+// overload's above, bit for bit; nothing is allocated once the scratch has grown.
+void pose_character(const CrowdMotion& motion, const Character& character, std::span<const CharacterRetarget> retargets,
+                    std::span<const glm::vec3> rest_offsets, float seconds, std::span<glm::vec3> joints_world,
+                    std::span<glm::quat> joint_rotations, std::span<DrivePose> drives, PoseScratch& scratch);
+
 // Scene time of a frame (s): frame / fps, in float, as the GPU gets it.
 inline float frame_seconds(const RenderSpec& render, int frame) { return static_cast<float>(frame) / render.fps; }
 

@@ -3,9 +3,11 @@ configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/tools/version
 # Everything of the command line but main(), so tests can call the pieces directly.
 add_library(crowd_cli STATIC
   acquire_command.cpp
+  animation_export_command.cpp
   bench_command.cpp
   cpu_crowd_timer.cpp
   curve_command.cpp
+  curve_from_bvh.cpp
   curve_map_figure.cpp
   curve_plot_figure.cpp
   figure_support.cpp
@@ -24,7 +26,7 @@ add_library(crowd_cli STATIC
   view_command.cpp)
 target_include_directories(crowd_cli PUBLIC "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(crowd_cli
-  PUBLIC crowd_engine crowd_viewer crowd_retarget crowd_acquire CLI11::CLI11
+  PUBLIC crowd_engine crowd_viewer crowd_retarget crowd_acquire crowd_assets CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json crowd_warnings)
 
 add_executable(crowd crowd_main.cpp)

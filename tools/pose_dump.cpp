@@ -19,6 +19,13 @@ void append_xyz(std::string& line, glm::vec3 p, char separator) {
   line += retarget::float_text(p.z);
 }
 
+// x, y, z, w: glTF's order, and that of most tools that read quaternions from text.
+void append_xyzw(std::string& line, glm::quat q, char separator) {
+  append_xyz(line, glm::vec3(q.x, q.y, q.z), separator);
+  line += separator;
+  line += retarget::float_text(q.w);
+}
+
 // The reach outcome and the mapping case of a drive result, as written in the dump.
 std::string reach_name(const gpu::DriveResultGpu& r) {
   return retarget::to_string((r.flags & CROWD_DRIVE_DROPPED) != 0 ? retarget::ReachOutcome::Dropped
@@ -33,11 +40,14 @@ std::string case_name(const gpu::DriveResultGpu& r) {
 }  // namespace
 
 PoseDump::PoseDump(std::filesystem::path path, const retarget::Scene& scene)
-    : path_(std::move(path)), temporary_(engine::temporary_name(path_)), scene_(scene) {
+    : path_(std::move(path)),
+      temporary_(engine::temporary_name(path_)),
+      scene_(scene),
+      motion_(std::make_unique<retarget::CrowdMotion>(scene)) {
   csv_ = path_.extension() == ".csv";
   out_.open(temporary_, std::ios::binary | std::ios::trunc);
   if (!out_) throw engine::OutputError("--dump-poses " + path_.string() + ": cannot create the file");
-  if (csv_) out_ << "frame,character,kind,item,index,x,y,z,error,clamped,reach,case\n";
+  if (csv_) out_ << "frame,character,kind,item,index,x,y,z,error,clamped,reach,case,qx,qy,qz,qw\n";
 }
 
 PoseDump::~PoseDump() {
@@ -50,8 +60,15 @@ PoseDump::~PoseDump() {
 void PoseDump::write_frame(int frame, std::span<const retarget::Character> characters,
                            std::span<const gpu::CharacterGpu> layout, std::span<const glm::vec3> joints,
                            std::span<const gpu::DriveResultGpu> drives) {
+  if (posers_.empty()) {
+    posers_.reserve(characters.size());
+    for (const retarget::Character& character : characters) posers_.emplace_back(*motion_, character);
+  }
+  const float seconds = retarget::frame_seconds(scene_.render, frame);
   std::string line;
   for (std::size_t c = 0; c < characters.size(); ++c) {
+    posers_[c].pose(seconds);
+    const auto rotations = posers_[c].local_rotations();
     const auto& kind = scene_.characters.kinds[static_cast<std::size_t>(characters[c].kind)];
     const std::size_t joint_count = kind.skeleton.joints.size();
     const std::size_t drive_count = (c + 1 < layout.size() ? layout[c + 1].first_drive : drives.size()) - layout[c].first_drive;
@@ -69,7 +86,9 @@ void PoseDump::write_frame(int frame, std::span<const retarget::Character> chara
         line += '"';
         line += ',';
         append_xyz(line, joints[layout[c].first_joint + j], ',');
-        line += ",,,,\n";
+        line += ",,,,,";
+        append_xyzw(line, rotations[j], ',');
+        line += '\n';
       }
       for (std::size_t d = 0; d < drive_count; ++d) {
         const auto& r = drives[layout[c].first_drive + d];
@@ -84,7 +103,7 @@ void PoseDump::write_frame(int frame, std::span<const retarget::Character> chara
         line += reach_name(r);
         line += ',';
         line += case_name(r);
-        line += '\n';
+        line += ",,,,\n";
       }
     } else {
       line += "{\"frame\":" + std::to_string(frame) + ",\"character\":" + std::to_string(c) + ",\"kind\":" +
@@ -92,6 +111,12 @@ void PoseDump::write_frame(int frame, std::span<const retarget::Character> chara
       for (std::size_t j = 0; j < joint_count; ++j) {
         line += j ? ",[" : "[";
         append_xyz(line, joints[layout[c].first_joint + j], ',');
+        line += ']';
+      }
+      line += "],\"rotations\":[";
+      for (std::size_t j = 0; j < joint_count; ++j) {
+        line += j ? ",[" : "[";
+        append_xyzw(line, rotations[j], ',');
         line += ']';
       }
       line += "],\"targets\":[";

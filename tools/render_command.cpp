@@ -1,7 +1,9 @@
-// `crowd render [SCENE] [-o DIR] [--frames A-B] [--size WxH] [--curve CURVE] [--dump-poses FILE] [--video FILE]`:
+// `crowd render [SCENE] [-o DIR] [--frames A-B] [--size WxH] [--curve CURVE] [--dump-poses FILE] [--video FILE]
+//  [--export-bvh DIR] [--export-gltf FILE.glb] [--export-characters A-B]`:
 // renders a scene offscreen into numbered PNG frames plus stats.json (per frame: GPU compute and
-// render time, characters drawn, effector errors, clamped targets), optionally a pose dump and a
-// video, and prints a one-paragraph summary.
+// render time, characters drawn, effector errors, clamped targets), optionally a pose dump, a
+// video and the motion as BVH and glTF (tools/animation_export_command.h), and prints a
+// one-paragraph summary.
 //
 // Order of work, so that bad input costs nothing and leaves nothing behind: parse and validate
 // the scene and every option, open Vulkan, prepare the output folder, then render. Every file
@@ -24,6 +26,7 @@
 #include "retarget/crowd.h"
 #include "retarget/input_error.h"
 #include "retarget/scene.h"
+#include "tools/animation_export_command.h"
 #include "tools/commands.h"
 #include "tools/frame_range.h"
 #include "tools/frame_statistics.h"
@@ -47,6 +50,7 @@ struct RenderOptions {
   std::string dump_poses;
   std::string video;
   std::string curve;  // empty: the scene's
+  AnimationExportOptions exports;
   GpuOptions gpu;
 };
 
@@ -218,6 +222,9 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
   OutputFolder output(options.output);
   std::unique_ptr<PoseDump> dump;
   if (!options.dump_poses.empty()) dump = std::make_unique<PoseDump>(options.dump_poses, scene);
+  std::unique_ptr<AnimationExport> exports;
+  if (options.exports.any() || !options.exports.characters.empty())
+    exports = std::make_unique<AnimationExport>(options.exports, scene, characters, output);
 
   const int frame_count = scene.render.last_frame - scene.render.first_frame + 1;
   ReachTally reach(scene, characters, renderer.data());
@@ -255,6 +262,7 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
                                 stats_json(scene, *context, renderer, records, summary, reach, seconds).dump(2) + "\n");
   output.commit();
   if (dump) dump->commit();
+  if (exports) exports->commit();
 
   std::printf("scene:      %s (%d characters, %zu kinds)\n", scene.name.c_str(), scene.characters.count,
               scene.characters.kinds.size());
@@ -278,6 +286,7 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
   }
   if (dump) std::printf("poses:      %s\n", dump->path().string().c_str());
   if (ffmpeg) std::printf("video:      %s\n", options.video.c_str());
+  if (exports) std::fputs(exports->summary().c_str(), stdout);
   std::printf("total:      %.2f s including start-up and PNG encoding\n", seconds);
 }
 
@@ -307,6 +316,7 @@ Command add_render_command(CLI::App& app) {
   command->add_option("--video", options->video,
                       "Also encode the frames into a video with ffmpeg (e.g. crowd.mp4; a bare name goes into the "
                       "output folder)");
+  add_animation_export_options(*command, options->exports);
   add_gpu_options(*command, options->gpu);
   return {command, [options] { return run_render(*options); }};
 }

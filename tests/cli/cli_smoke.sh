@@ -132,9 +132,10 @@ assert len(lines) == 3 * 7, len(lines)  # frames x characters
 poses = [json.loads(line) for line in lines]  # every line one JSON object
 assert [(p["frame"], p["character"]) for p in poses] == [(f, c) for f in (3, 4, 5) for c in range(7)]
 for p in poses:
-    assert set(p) == {"frame", "character", "kind", "joints", "targets"}, p.keys()
+    assert list(p) == ["frame", "character", "kind", "joints", "rotations", "targets"], p.keys()
     assert p["kind"] == "humanoid", p["kind"]
     assert len(p["joints"]) == 21 and all(len(j) == 3 and all(math.isfinite(x) for x in j) for j in p["joints"]), p
+    assert len(p["rotations"]) == 21 and all(abs(math.hypot(*q) - 1) < 1e-5 for q in p["rotations"]), p["rotations"]
     assert 0.3 < p["joints"][0][1] < 2.0, p["joints"][0]  # the hips, scaled 0.5 to 1.5
     assert len(p["targets"]) == 2, p["targets"]  # left_arm, then its mirror right_arm
     for target, hand in zip(p["targets"], (8, 12)):  # joints 8 and 12: left_hand, right_hand
@@ -167,7 +168,7 @@ JSON
     python3 - poses.csv poses.jsonl "$source/scenes/skeletons/humanoid.json" <<'PY' || fail "CSV pose dump content"
 import csv, json, math, sys
 rows = list(csv.reader(open(sys.argv[1], newline="")))
-assert rows[0] == "frame,character,kind,item,index,x,y,z,error,clamped,reach,case".split(","), rows[0]
+assert rows[0] == "frame,character,kind,item,index,x,y,z,error,clamped,reach,case,qx,qy,qz,qw".split(","), rows[0]
 lines = [json.loads(line) for line in open(sys.argv[2])]
 humanoid = [j["name"] for j in json.load(open(sys.argv[3]))["joints"]]
 joints_of = {"humanoid": humanoid, "tentacle-3": ["base", "j1", "j2", "tip"], "tentacle-4": ["base", "j1", "j2", "j3", "tip"]}
@@ -178,16 +179,18 @@ for p in lines:  # the CSV holds exactly what the JSON lines hold, in the same o
     names = joints_of[p["kind"]]
     assert len(p["joints"]) == len(names) and len(p["targets"]) == (2 if p["kind"] == "humanoid" else 1), p
     head = [str(p["frame"]), str(p["character"]), p["kind"]]
-    expected += [head + ["joint", n] + [repr(x) for x in j] + ["", "", "", ""] for n, j in zip(names, p["joints"])]
+    expected += [head + ["joint", n] + [repr(x) for x in j] + ["", "", "", ""] + [repr(x) for x in q]
+                 for n, j, q in zip(names, p["joints"], p["rotations"])]
     expected += [head + ["target", str(d)] + [repr(x) for x in t["position"]] +
-                 [repr(t["error"]), "1" if t["clamped"] else "0", t["reach"], t["case"]]
+                 [repr(t["error"]), "1" if t["clamped"] else "0", t["reach"], t["case"], "", "", "", ""]
                  for d, t in enumerate(p["targets"])]
 assert len(rows) == 1 + len(expected), (len(rows), len(expected))
 for got, want in zip(rows[1:], expected):
-    assert len(got) == 12 and got[:5] == want[:5], (got, want)
+    assert len(got) == 16 and got[:5] == want[:5], (got, want)
     assert [float(x) for x in got[5:8]] == [float(x) for x in want[5:8]], (got, want)
     if got[3] == "joint":
-        assert got[8:] == ["", "", "", ""], got
+        assert got[8:12] == ["", "", "", ""], got
+        assert [float(x) for x in got[12:]] == [float(x) for x in want[12:]], (got, want)
     else:
         assert float(got[8]) == float(want[8]) >= 0 and got[9:] == want[9:], (got, want)
 PY
@@ -530,6 +533,210 @@ PY
     expect_status "$(run curve vectorize short_model.csv -o short.json)" 2
     expect_in stderr "short_model.csv: bone_lengths: expected 2 lengths, one per bone of arm2:arm, got 1"
     expect_nothing_written short.json ;;
+  curve_from_bvh)
+    # The commands that made scenes/curves/cmu_wave.json (scenes/README.md): one wave period of
+    # the right hand, relative to the right shoulder, then vectorized as a loop.
+    clip="$source/../shared/data/mocap/cmu_13_26_direct_traffic_wave.bvh"
+    if [[ ! -f "$clip" ]]; then echo "SKIP ($case_name): $clip is absent (shared data)"; exit 0; fi
+    cp "$clip" wave.bvh
+    expect_status "$(run curve from-bvh wave.bvh --joint RightHand --relative-to RightArm --frames 184-255 -o raw.csv)" 0
+    expect_in stdout "38 joints, 3029 frames"; expect_in stdout "0.056444444 m per unit (guessed from the skeleton)"
+    expect_in raw.csv "# model: wave:RightArm-RightHand"
+    python3 - raw.csv <<'PY' || fail "the raw curve CSV"
+import math, sys
+lines = open(sys.argv[1]).read().splitlines()
+lengths = [float(x) for x in next(l for l in lines if l.startswith("# bone_lengths:")).split(":")[1].split(",")]
+unit = 0.0254 / 0.45  # CMU's; RightForeArm's and RightHand's OFFSETs are 6.1067 and 3.63052 units
+assert len(lengths) == 2 and abs(lengths[0] - 6.1067 * unit) < 1e-6 and abs(lengths[1] - 3.63052 * unit) < 1e-6, lengths
+rows = [l.split(",") for l in lines if not l.startswith("#")]
+assert rows[0] == ["x", "y", "z", "t"] and len(rows) == 1 + 72, rows[:2]
+pts = [tuple(map(float, r)) for r in rows[1:]]
+assert all(abs(p[3] - i * 0.0083333) < 1e-5 for i, p in enumerate(pts)), "times"
+reach = sum(lengths)
+assert all(math.dist(p[:3], (0, 0, 0)) <= reach + 1e-5 for p in pts), "a sample beyond the arm's reach"
+assert all(p[1] > 0.15 and p[2] > 0.25 for p in pts), "the waving hand is up and in front of the shoulder"
+xs = [p[0] for p in pts]
+assert max(xs) - min(xs) > 0.2, "side to side"
+PY
+    expect_status "$(run curve vectorize raw.csv --closed closed -o wave.json)" 0
+    expect_in stdout "vertices:"
+    python3 - wave.json <<'PY' || fail "the stored wave"
+import json, sys
+c = json.load(open(sys.argv[1]))
+assert c["closed"] and c["dimension"] == 3 and len(c["vertices"]) >= 8, c
+assert c["model"]["skeleton"] == "wave" and c["model"]["chain"] == "RightArm-RightHand", c["model"]
+PY
+    # The shipped curve is what these commands make, bit for bit; the raw CSV's first comment
+    # names the input path as given, which differs here.
+    expect_status "$(run curve from-bvh "$clip" --joint RightHand --relative-to RightArm --frames 184-255 -o cmu_wave_raw.csv)" 0
+    expect_status "$(run curve vectorize cmu_wave_raw.csv --closed closed -o cmu_wave.json)" 0
+    cmp -s cmu_wave.json "$source/scenes/curves/cmu_wave.json" || fail "scenes/curves/cmu_wave.json is not what its commands make"
+    sed 1d "$source/scenes/curves/cmu_wave_raw.csv" | cmp -s <(sed 1d cmu_wave_raw.csv) - \
+      || fail "scenes/curves/cmu_wave_raw.csv is not what from-bvh makes" ;;
+  curve_from_bvh_bad_input)
+    # A small valid clip (CRLF, as CMU's are), then one fault at a time: exit 2, FILE:LINE: in
+    # the message, nothing written.
+    printf '%s\r\n' HIERARCHY 'ROOT Hips' '{' 'OFFSET 0 0 0' 'CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation' \
+      'JOINT Arm' '{' 'OFFSET 0 10 0' 'CHANNELS 3 Zrotation Yrotation Xrotation' 'JOINT Hand' '{' 'OFFSET 0 10 0' \
+      'CHANNELS 3 Zrotation Yrotation Xrotation' 'End Site' '{' 'OFFSET 0 5 0' '}' '}' '}' '}' MOTION 'Frames: 3' \
+      'Frame Time: 0.1' '0 90 0 0 0 0 0 0 0 0 0 0' '0 90 0 10 0 0 0 0 0 0 0 0' '0 90 0 20 0 0 0 0 0 0 0 0' > good.bvh
+    expect_status "$(run curve from-bvh good.bvh --joint Hand --relative-to Arm -o ok.csv)" 0
+    expect_in ok.csv "# model: good:Arm-Hand"; rm ok.csv
+    bad() {  # bad NAME SED-SCRIPT EXPECTED-MESSAGE: good.bvh edited, refused with the message
+      sed "$2" good.bvh > "$1.bvh"
+      expect_status "$(run curve from-bvh "$1.bvh" --joint Hand --relative-to Arm -o out.csv)" 2
+      expect_in stderr "$3"; expect_nothing_written out.csv
+    }
+    head -n 15 good.bvh > truncated.bvh
+    expect_status "$(run curve from-bvh truncated.bvh --joint Hand --relative-to Arm -o out.csv)" 2
+    expect_in stderr "truncated.bvh:15: expected OFFSET in the End Site of \"Hand\", got the end of the file"
+    expect_nothing_written out.csv
+    bad count '9s/ Xrotation//' 'count.bvh:9: CHANNELS 3 of "Arm": expected 3 channel names on the line, got 2'
+    bad unknown '9s/Xrotation/Wrotation/' 'unknown.bvh:9: CHANNELS of "Arm": unknown channel "Wrotation"'
+    bad nan '25s/ 10 / nan /' 'nan.bvh:25: frame 1, value 4: expected a finite number, got "nan"'
+    bad few '25s/ 0\r$/\r/' 'few.bvh:25: frame 1: expected 12 values (one per channel), got 11'
+    bad many '25s/\r$/ 0\r/' 'many.bvh:25: frame 1: expected 12 values (one per channel), got 13'
+    bad more_frames 's/Frames: 3/Frames: 4/' 'more_frames.bvh:26: expected 4 rows of motion (Frames on line 22), got 3'
+    bad fewer_frames 's/Frames: 3/Frames: 2/' 'fewer_frames.bvh:26: expected the end of the file after 2 rows of motion'
+    # Options: checked before the file is read, or against it.
+    expect_status "$(run curve from-bvh good.bvh --joint Wrist --relative-to Arm -o out.csv)" 2
+    expect_in stderr 'good.bvh: joint "Wrist": no such joint; the file has 4 (Hips, Arm, Hand, Hand_end)'
+    expect_status "$(run curve from-bvh good.bvh --joint Arm --relative-to Hand -o out.csv)" 2
+    expect_in stderr 'relative-to "Hand": not an ancestor of joint "Arm"'
+    expect_status "$(run curve from-bvh good.bvh --joint Hand --relative-to Arm --units yd -o out.csv)" 2
+    expect_in stderr "--units yd: expected cm, m, in or metres per unit"
+    expect_status "$(run curve from-bvh good.bvh --joint Hand --relative-to Arm --frames 1-2 -o out.csv)" 2
+    expect_in stderr "good.bvh: frames 1-2: expected at least 3 frames, got 2"
+    expect_status "$(run curve from-bvh missing.bvh --joint Hand --relative-to Arm -o out.csv)" 2
+    expect_in stderr "missing.bvh"
+    expect_nothing_written out.csv
+    expect_only good.bvh truncated.bvh count.bvh unknown.bvh nan.bvh few.bvh many.bvh more_frames.bvh fewer_frames.bvh ;;
+  render_mocap_wave)
+    # The stored CMU wave on a few humanoids and on the BVH's own skeleton.
+    if [[ ! -d "$source/../shared/data/mocap" ]]; then echo "SKIP ($case_name): the shared mocap data is absent"; exit 0; fi
+    expect_status "$(run render "$source/scenes/mocap_wave.json" -o out --frames 0-2 --validate)" 0
+    for f in 0 1 2; do [[ -s out/frame_0000$f.png ]] || fail "out/frame_0000$f.png missing"; done
+    python3 - out/stats.json <<'PY' || fail "stats.json content"
+import json, sys
+s = json.load(open(sys.argv[1]))
+kinds = {k["name"]: k for k in s["kinds"]}
+assert kinds["cmu-13"]["joints"] == 38 and kinds["cmu-13"]["chain"] == "right_arm", s["kinds"]
+assert kinds["humanoid"]["chain"] == "right_arm", s["kinds"]
+for f in s["frames"]:
+    assert f["missed_targets"] == 0 and f["max_effector_error_m"] < 0.01, f
+PY
+    ;;
+  export_animation)
+    # paper_arms: two arm2 characters of two kinds. The BVH, posed by a small FK of its own, must
+    # land on the GPU's dumped joints; the dump's rotations must rebuild its positions.
+    arms="$source/scenes/paper_arms.json"
+    expect_status "$(run render "$arms" -o f --frames 0-3 --size 320x180 --export-bvh bvh --export-gltf crowd.glb --dump-poses poses.jsonl)" 0
+    [[ "$(ls -A bvh)" == "$(printf 'character_00000.bvh\ncharacter_00001.bvh')" ]] || fail "bvh/ holds: $(ls -A bvh)"
+    [[ -s crowd.glb && -s f/frame_00003.png ]] || fail "crowd.glb or the frames missing"
+    ls -A . f | grep -q 'tmp-\|crowd-partial' && fail "temporary files left"
+    expect_in stdout "bvh:        2 files in bvh/"; expect_in stdout "gltf:       crowd.glb"
+    python3 - bvh poses.jsonl crowd.glb <<'PY' || fail "exported motion"
+import json, math, struct, sys
+def matmul(a, b): return [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+def apply(m, v): return [sum(m[i][k] * v[k] for k in range(3)) for i in range(3)]
+def axis_rotation(axis, degrees):
+    c, s = math.cos(math.radians(degrees)), math.sin(math.radians(degrees))
+    return {"X": [[1, 0, 0], [0, c, -s], [0, s, c]], "Y": [[c, 0, s], [0, 1, 0], [-s, 0, c]], "Z": [[c, -s, 0], [s, c, 0], [0, 0, 1]]}[axis]
+def quat_matrix(q):
+    x, y, z, w = q
+    return [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+def read_bvh(path):  # joints (name, parent, offset, channels), frame time, rows
+    tokens, joints, open_, i = open(path).read().split(), [], [], 0
+    while tokens[i] != "MOTION":
+        t = tokens[i]
+        if t in ("ROOT", "JOINT", "End"):
+            joints.append([tokens[i + 1] if t != "End" else None, open_[-1] if open_ else -1, None, []]); i += 2
+        elif t == "{": open_.append(len(joints) - 1); i += 1
+        elif t == "}": open_.pop(); i += 1
+        elif t == "OFFSET": joints[open_[-1]][2] = [float(v) for v in tokens[i + 1:i + 4]]; i += 4
+        elif t == "CHANNELS": n = int(tokens[i + 1]); joints[open_[-1]][3] = tokens[i + 2:i + 2 + n]; i += 2 + n
+        else: i += 1
+    assert tokens[i + 1:i + 2] == ["Frames:"] and tokens[i + 3:i + 5] == ["Frame", "Time:"], tokens[i:i + 6]
+    frames, width = int(tokens[i + 2]), sum(len(j[3]) for j in joints)
+    values = [float(v) for v in tokens[i + 6:]]
+    assert len(values) == frames * width, (len(values), frames, width)
+    return joints, float(tokens[i + 5]), [values[f * width:(f + 1) * width] for f in range(frames)]
+def pose(joints, row):  # world positions of the joints that are not End Sites, in file order
+    positions, rotations, k = [], [], 0
+    for name, parent, offset, channels in joints:
+        t, r = list(offset), [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+        for c in channels:
+            if c.endswith("position"): t["XYZ".index(c[0])] += row[k]
+            else: r = matmul(r, axis_rotation(c[0], row[k]))
+            k += 1
+        if parent < 0: positions.append(t); rotations.append(r)
+        else:
+            p = apply(rotations[parent], t)
+            positions.append([positions[parent][a] + p[a] for a in range(3)]); rotations.append(matmul(rotations[parent], r))
+    return [p for p, j in zip(positions, joints) if j[0] is not None]
+dump = [json.loads(line) for line in open(sys.argv[2])]
+assert [(p["frame"], p["character"]) for p in dump] == [(f, c) for f in range(4) for c in range(2)], dump
+worst = 0.0
+for c in range(2):
+    joints, frame_time, rows = read_bvh(f"{sys.argv[1]}/character_{c:05d}.bvh")
+    assert [j[0] for j in joints] == ["shoulder", "elbow", "effector", None], joints  # arm2, its End Site
+    assert joints[0][3] == "Xposition Yposition Zposition Zrotation Xrotation Yrotation".split(), joints[0]
+    assert all(j[3] == ["Zrotation", "Xrotation", "Yrotation"] for j in joints[1:3]), joints
+    assert abs(frame_time - 1 / 30) < 1e-7 and len(rows) == 4, (frame_time, len(rows))
+    for f in range(4):
+        p = dump[2 * f + c]
+        got = pose(joints, rows[f])  # arm2 is a chain: file order is the skeleton's
+        worst = max(worst, max(math.dist(a, b) for a, b in zip(got, p["joints"])))
+        # The dump's rotations, composed down the chain over the BVH's offsets, rebuild its positions.
+        assert len(p["rotations"]) == 3 and all(abs(math.hypot(*q) - 1) < 1e-5 for q in p["rotations"]), p
+        r, position = quat_matrix(p["rotations"][0]), p["joints"][0]
+        for j in (1, 2):
+            step = apply(r, joints[j][2])
+            position = [position[a] + step[a] for a in range(3)]
+            assert math.dist(position, p["joints"][j]) <= 1e-4, (c, f, j, position, p["joints"][j])
+            r = matmul(r, quat_matrix(p["rotations"][j]))
+assert worst <= 1e-4, worst
+print("BVH vs dumped GPU joints: worst", worst)
+data = open(sys.argv[3], "rb").read()
+magic, version, length = struct.unpack("<4sII", data[:12])
+assert magic == b"glTF" and version == 2 and length == len(data), (magic, version, length, len(data))
+size, kind = struct.unpack("<II", data[12:20])
+assert kind == 0x4E4F534A, kind
+gltf = json.loads(data[20:20 + size])
+assert [a["name"] for a in gltf["animations"]] == ["character_00000", "character_00001"], gltf["animations"]
+assert len(gltf["skins"]) == 2 and all(len(s["joints"]) == 3 for s in gltf["skins"]), gltf["skins"]
+assert len(gltf["meshes"]) == 2, gltf["meshes"]  # one per kind: model-1 and model-2
+PY
+    # One character, into the render's own folder.
+    expect_status "$(run render "$arms" -o g --frames 2 --size 64x64 --export-bvh g --export-characters 1)" 0
+    [[ -s g/character_00001.bvh && ! -e g/character_00000.bvh && -s g/frame_00002.png ]] || fail "g/ holds: $(ls -A g)" ;;
+  export_bad_paths)
+    arms="$source/scenes/paper_arms.json"
+    echo "a file" > blocker; mkdir folder.glb
+    expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-bvh blocker)" 2
+    expect_in stderr "crowd: --export-bvh blocker: expected a folder, got a file"
+    [[ "$(cat blocker)" == "a file" ]] || fail "blocker was modified"
+    expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-bvh blocker/bvh)" 2
+    expect_in stderr "--export-bvh blocker/bvh"
+    expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-bvh /proc/crowd-cannot-write-here)" 2
+    expect_in stderr "--export-bvh /proc/crowd-cannot-write-here"
+    expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-gltf folder.glb)" 2
+    expect_in stderr "--export-gltf folder.glb: expected a file name, got a folder"
+    expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-gltf crowd.gltf)" 2
+    expect_in stderr "--export-gltf crowd.gltf: expected a .glb file name"
+    expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-gltf missing/crowd.glb)" 2
+    expect_in stderr "--export-gltf missing/crowd.glb: expected an existing folder"
+    expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-gltf /proc/crowd.glb)" 2   # fails even as root
+    expect_in stderr "--export-gltf /proc/crowd.glb"
+    # A good path beside a bad one: neither is written.
+    expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-bvh bvh --export-gltf crowd.gltf)" 2
+    expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-bvh bvh --export-characters 1-2)" 2
+    expect_in stderr "--export-characters 1-2: expected INDEX or FIRST-LAST within 0-1 (the scene has 2 characters)"
+    expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-characters 0)" 2
+    expect_in stderr "--export-characters 0: expected --export-bvh or --export-gltf with it"
+    expect_only blocker folder.glb ;;
   view_bad_input)
     expect_status "$(run view --help)" 0; expect_in stdout "--present-mode"; expect_in stdout "--script"
     expect_in stdout "--screenshot"; expect_in stdout "--record-to"

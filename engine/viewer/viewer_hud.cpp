@@ -117,9 +117,9 @@ void ViewerApp::draw_hud() {
   ImGui::PlotLines("##frame_ms", frame_history_.data(), static_cast<int>(frame_history_.size()),
                    static_cast<int>(frame_history_next_), "frame ms", 0.0f, std::max(40.0f, 1.5f * slowest),
                    ImVec2(ImGui::GetContentRegionAvail().x, 36.0f));
-  ImGui::Text("%u of %zu drawn (%u coarse, %u distant)", last.visible_characters, characters_.size(),
-              last.coarse_characters, last.distant_characters);
-  ImGui::Text("%u capsules", last.capsules_drawn);
+  ImGui::Text("%u of %zu drawn (%u skinned, %u coarse, %u distant)", last.visible_characters, characters_.size(),
+              last.skinned_characters, last.coarse_characters, last.distant_characters);
+  ImGui::Text("%u capsules, %llu triangles", last.capsules_drawn, static_cast<unsigned long long>(last.triangles));
   if (scene_.motion.enabled)
     ImGui::Text("effector error %.2g m mean, %.2g max; %.1f%% clamped", last.mean_error, last.max_error,
                 100.0 * last.clamped_fraction);

@@ -7,14 +7,15 @@ set(CROWD_CLI_CASES
   zero_count video_without_ffmpeg video_with_ffmpeg bench_smoke
   curve_vectorize curve_metrics curve_figures curve_bad_input
   acquire_capture acquire_drawing acquire_bad_input
-  curve_from_bvh curve_from_bvh_bad_input render_mocap_wave
+  curve_from_bvh curve_from_bvh_bad_input render_mocap_wave render_gltf_crowd
   export_animation export_bad_paths
   view_bad_input view_no_display view_screenshot view_record_script)
 foreach(name IN LISTS CROWD_CLI_CASES)
   add_test(NAME cli.${name}
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke.sh" "$<TARGET_FILE:crowd>" "${name}"
                    "${CMAKE_CURRENT_BINARY_DIR}/scratch/${name}" "${PROJECT_SOURCE_DIR}")
-  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${CROWD_GPU_TEST_ENV}" TIMEOUT 300)
+  # 77: the case cannot run here (no shared data, no ffmpeg, no xvfb) and says why.
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${CROWD_GPU_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
 # These start an X server (xvfb-run -a); one at a time, like tests/viewer's.
 set_tests_properties(cli.view_screenshot cli.view_record_script PROPERTIES RESOURCE_LOCK xvfb)

@@ -8,9 +8,11 @@ rm -rf "$scratch"; mkdir -p "$scratch"; cd "$scratch" || exit 1
 
 fail() { echo "FAIL ($case_name): $*"; echo "--- stdout"; cat stdout 2>/dev/null; echo "--- stderr"; cat stderr 2>/dev/null; exit 1; }
 run() { "$crowd" "$@" >stdout 2>stderr; echo $?; }
-# `run` on a virtual X display, for the viewer. need_xvfb skips the case (exit 0) without xvfb-run;
+# `run` on a virtual X display, for the viewer. need_xvfb skips the case (exit 77) without xvfb-run;
 # call it outside $(...), where its exit ends the script.
-need_xvfb() { command -v xvfb-run >/dev/null || { echo "SKIP ($case_name): xvfb-run is not installed (Debian: xvfb)"; exit 0; }; }
+# A case that cannot run here says why and exits 77, which ctest reports as Skipped.
+skip() { echo "SKIP ($case_name): $1"; exit 77; }
+need_xvfb() { command -v xvfb-run >/dev/null || { skip "xvfb-run is not installed (Debian: xvfb)"; }; }
 run_x() { xvfb-run -a -s "-screen 0 1280x720x24" "$crowd" "$@" >stdout 2>stderr; echo $?; }
 expect_status() { [[ "$1" == "$2" ]] || fail "exit status $1, expected $2"; }
 expect_in() { grep -qF -- "$2" "$1" || fail "$1 does not contain: $2"; }
@@ -51,7 +53,7 @@ assert s["capsules_max"] == 300 * 20, s["capsules_max"]  # 21 joints: 20 bones a
 frames = s["frames"]
 assert [f["frame"] for f in frames] == [0, 1, 2, 3, 4], frames
 keys = {"frame", "wall_ms", "gpu_compute_ms", "gpu_render_ms", "characters_drawn", "characters_coarse",
-        "characters_distant", "capsules_drawn", "chains_solved", "mean_effector_error_m", "max_effector_error_m", "clamped_fraction",
+        "characters_distant", "characters_skinned", "capsules_drawn", "triangles_drawn", "chains_solved", "mean_effector_error_m", "max_effector_error_m", "clamped_fraction",
         "dropped_fraction", "missed_targets"}
 for f in frames:
     assert set(f) == keys, sorted(set(f) ^ keys)
@@ -59,6 +61,7 @@ for f in frames:
     assert 0 < f["characters_drawn"] <= 300, f
     assert f["characters_coarse"] + f["characters_distant"] <= f["characters_drawn"], f
     assert 0 < f["capsules_drawn"] <= s["capsules_max"], f
+    assert f["characters_skinned"] == 0 and f["triangles_drawn"] == 2 * f["capsules_drawn"], f  # capsule quads only
     assert f["chains_solved"] == 600, f  # left arm and its mirror, every character
     assert f["mean_effector_error_m"] <= f["max_effector_error_m"] < 0.05, f
     assert f["clamped_fraction"] <= 1 and f["dropped_fraction"] == 0 and f["missed_targets"] == 0, f
@@ -313,7 +316,7 @@ PY
   video_with_ffmpeg)
     # ffmpeg is optional (not in tools/packages.txt): without it this case has nothing to check.
     if ! command -v ffmpeg > /dev/null || ! command -v ffprobe > /dev/null; then
-      echo "SKIP ($case_name): ffmpeg is not installed"; exit 0
+      skip "ffmpeg is not installed"
     fi
     expect_status "$(run render --video crowd.mp4 -o out --size 160x90 --frames 0-5)" 0
     expect_in stdout "video:"
@@ -322,7 +325,7 @@ PY
     ls -a out | grep -q '^\.partial' && fail "a temporary video file was left behind"
     true ;;
   curve_vectorize)
-    if [[ ! -f "$chromosome" ]]; then echo "SKIP ($case_name): $chromosome is absent (shared data)"; exit 0; fi
+    if [[ ! -f "$chromosome" ]]; then skip "$chromosome is absent (shared data)"; fi
     expect_status "$(run curve vectorize "$chromosome" --method teh-chin --json)" 0
     python3 - stdout <<'PY' || fail "teh-chin metrics of the chromosome"
 import json, sys
@@ -537,7 +540,7 @@ PY
     # The commands that made scenes/curves/cmu_wave.json (scenes/README.md): one wave period of
     # the right hand, relative to the right shoulder, then vectorized as a loop.
     clip="$source/../shared/data/mocap/cmu_13_26_direct_traffic_wave.bvh"
-    if [[ ! -f "$clip" ]]; then echo "SKIP ($case_name): $clip is absent (shared data)"; exit 0; fi
+    if [[ ! -f "$clip" ]]; then skip "$clip is absent (shared data)"; fi
     cp "$clip" wave.bvh
     expect_status "$(run curve from-bvh wave.bvh --joint RightHand --relative-to RightArm --frames 184-255 -o raw.csv)" 0
     expect_in stdout "38 joints, 3029 frames"; expect_in stdout "0.056444444 m per unit (guessed from the skeleton)"
@@ -613,7 +616,7 @@ PY
     expect_only good.bvh truncated.bvh count.bvh unknown.bvh nan.bvh few.bvh many.bvh more_frames.bvh fewer_frames.bvh ;;
   render_mocap_wave)
     # The stored CMU wave on a few humanoids and on the BVH's own skeleton.
-    if [[ ! -d "$source/../shared/data/mocap" ]]; then echo "SKIP ($case_name): the shared mocap data is absent"; exit 0; fi
+    if [[ ! -d "$source/../shared/data/mocap" ]]; then skip "the shared mocap data is absent"; fi
     expect_status "$(run render "$source/scenes/mocap_wave.json" -o out --frames 0-2 --validate)" 0
     for f in 0 1 2; do [[ -s out/frame_0000$f.png ]] || fail "out/frame_0000$f.png missing"; done
     python3 - out/stats.json <<'PY' || fail "stats.json content"
@@ -624,6 +627,19 @@ assert kinds["cmu-13"]["joints"] == 38 and kinds["cmu-13"]["chain"] == "right_ar
 assert kinds["humanoid"]["chain"] == "right_arm", s["kinds"]
 for f in s["frames"]:
     assert f["missed_targets"] == 0 and f["max_effector_error_m"] < 0.01, f
+PY
+    ;;
+  render_gltf_crowd)
+    # Skinned glTF characters waving the CMU wave: near ones drawn as meshes, under validation.
+    [[ -d "$source/../shared/data/characters" ]] || skip "the shared glTF characters are absent"
+    expect_status "$(run render "$source/scenes/gltf_crowd.json" -o out --frames 0-1 --size 640x360 --validate)" 0
+    python3 - out/stats.json <<'PY' || fail "stats.json content"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert [k["name"] for k in s["kinds"]] == ["cesium_man", "rigged_figure"], s["kinds"]
+for f in s["frames"]:
+    assert f["characters_skinned"] > 20 and f["triangles_drawn"] > 2 * f["capsules_drawn"], f  # 41 at 640x360
+    assert f["missed_targets"] == 0, f
 PY
     ;;
   export_animation)

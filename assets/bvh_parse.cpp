@@ -18,6 +18,10 @@
 namespace crowd::assets {
 namespace {
 
+// More joints than any character has (a GPU kind holds 64): the reader's recursion stays shallow.
+constexpr std::size_t kMaxJoints = 1024;
+
+
 using retarget::InputError;
 
 constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
@@ -176,6 +180,10 @@ class BvhReader {
 
   // ROOT or JOINT `keyword` (its name is the rest of the line), or End Site, through its '}'.
   void read_joint(int parent, const Token& keyword) {
+    // Each nesting level is a call: a hierarchy deeper or larger than any skeleton is refused
+    // with its line instead of exhausting the stack (CMU's clips have 38 joints, 9 deep).
+    if (motion_.joints.size() >= kMaxJoints)
+      fail(keyword.line, "expected at most " + std::to_string(kMaxJoints) + " joints in the hierarchy, got more");
     BvhJoint joint;
     joint.parent = parent;
     bool brace_read = false;

@@ -127,11 +127,17 @@ const tinygltf::Accessor& accessor_at(const tinygltf::Model& model, int index, c
 }
 
 // The accessor's components as doubles, sparse values substituted.
+constexpr std::size_t kMaxElements = std::size_t{1} << 24;
+
 std::vector<double> read_components(const tinygltf::Model& model, int index, const AccessorUse& use) {
   const tinygltf::Accessor& accessor = accessor_at(model, index, use);
   if (accessor.type != use.type)
     fail(use, index, "expected " + type_name(use.type) + " elements, got " + type_name(accessor.type));
   const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
+  // A character's accessor holds at most a few hundred thousand elements; a count far past that is
+  // a broken or hostile file, refused before anything is allocated for it.
+  if (accessor.count > kMaxElements)
+    fail(use, index, "expected at most " + std::to_string(kMaxElements) + " elements, got " + std::to_string(accessor.count));
   const Block block{accessor.bufferView, accessor.byteOffset, accessor.count, components, accessor.componentType, true, ""};
   // Without a buffer view the elements are zeros until sparse values replace some (the spec).
   std::vector<double> values = accessor.bufferView >= 0

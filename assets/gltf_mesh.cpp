@@ -91,7 +91,13 @@ SkinnedVertex rest_vertex(const PrimitiveData& data, std::size_t v, const GltfSk
   SkinnedVertex vertex;
   vertex.color = color;
   float sum = 0.0f;
-  for (std::size_t c = 0; c < 4; ++c) sum += data.weights[v * 4 + c];
+  for (std::size_t c = 0; c < 4; ++c) {
+    const float w = data.weights[v * 4 + c];
+    // The GPU skins with the weights as the CPU does only if none is negative.
+    if (!(w >= 0.0f) || !std::isfinite(w))
+      throw InputError(where + ": vertex " + std::to_string(v) + ": expected WEIGHTS_0 of at least 0, got " + std::to_string(w));
+    sum += w;
+  }
   if (!(sum > 0.0f) || !std::isfinite(sum))
     throw InputError(where + ": vertex " + std::to_string(v) + ": expected WEIGHTS_0 summing to more than 0, got " +
                      std::to_string(sum));

@@ -23,6 +23,12 @@ TextureRgba8 read_base_color_texture(const tinygltf::Model& model, int material,
                      " channels of " + std::to_string(image.bits) + " bits");
   const auto channels = static_cast<std::size_t>(image.component);
   const std::size_t bytes_per_channel = image.bits == 16 ? 2 : 1;
+  // 8192 is within every Vulkan device's image limit that matters here and far past what a
+  // crowd character needs; a larger image is refused before it is copied or uploaded.
+  constexpr int kMaxSide = 8192;
+  if (image.width > kMaxSide || image.height > kMaxSide)
+    throw InputError(where + ": expected a texture of at most " + std::to_string(kMaxSide) + " x " + std::to_string(kMaxSide) +
+                     " pixels, got " + std::to_string(image.width) + " x " + std::to_string(image.height));
   const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
   if (image.width <= 0 || image.height <= 0 || image.image.size() != pixels * channels * bytes_per_channel)
     throw InputError(where + ": expected decoded pixels (" + std::to_string(image.width) + " x " + std::to_string(image.height) +

@@ -165,8 +165,8 @@ void CrowdRenderer::create_buffers() {
   // Scratch rotations only for kinds with joints hanging off a chain (KindGpu::drive_info).
   const bool rotations = std::any_of(data_.kinds.begin(), data_.kinds.end(),
                                      [](const gpu::KindGpu& k) { return (k.drive_info.z & 2u) != 0u; });
-  joint_rotation_buffer_ = device_buffer(rotations ? data_.joint_count * sizeof(gpu::vec4) : 16, kAddressed,
-                                         "crowd.joint_rotations");
+  joint_rotation_buffer_ = device_buffer(rotations ? data_.joint_count * sizeof(gpu::vec4) : 16,
+                                         kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "crowd.joint_rotations");
   drive_result_buffer_ = device_buffer(data_.drive_count * sizeof(gpu::DriveResultGpu),
                                        kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "crowd.drive_results");
   capsule_buffer_ = device_buffer(data_.bone_count * sizeof(gpu::CapsuleInstance), kAddressed, "crowd.capsules");
@@ -403,6 +403,18 @@ std::uint64_t CrowdRenderer::device_bytes() const {
   const VkExtent2D extent = target_->extent();
   total += std::uint64_t{extent.width} * extent.height * 4 * 3;  // colour, depth, host copy
   return total;
+}
+
+std::vector<glm::quat> CrowdRenderer::read_joint_rotations() const {
+  const bool rotations = std::any_of(data_.kinds.begin(), data_.kinds.end(),
+                                     [](const gpu::KindGpu& k) { return (k.drive_info.z & 2u) != 0u; });
+  if (!rotations) return {};
+  const auto values = read_back<gpu::vec4>(joint_rotation_buffer_, rotations_readback_, 0, data_.joint_count,
+                                           "crowd.joint_rotations.readback");
+  std::vector<glm::quat> out;
+  out.reserve(values.size());
+  for (const auto& v : values) out.emplace_back(v.w, v.x, v.y, v.z);  // GLSL's vec4 is xyzw, glm::quat's constructor wxyz
+  return out;
 }
 
 std::vector<glm::vec3> CrowdRenderer::read_joint_positions() const {

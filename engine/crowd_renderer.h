@@ -15,6 +15,7 @@
 #include <span>
 #include <vector>
 
+#include <glm/gtc/quaternion.hpp>
 #include <vulkan/vulkan.h>
 
 #include "engine/buffer.h"
@@ -108,6 +109,10 @@ class CrowdRenderer {
   // World positions of every character's joints after the last frame: character c's joints
   // start at data().characters[c].first_joint. Copies through a readback buffer and waits.
   std::vector<glm::vec3> read_joint_positions() const;
+  // Every joint's rotation from rest (character frame) after the last frame, where the compute
+  // pass turns joints: kinds with a skinned mesh or with joints hanging off a chain (KindGpu::
+  // drive_info); empty when no kind needs rotations. Indexed like read_joint_positions.
+  std::vector<glm::quat> read_joint_rotations() const;
   // Every drive's target, error and status after the last frame (data().characters[c].first_drive).
   std::vector<gpu::DriveResultGpu> read_drive_results() const;
   // Drives first … first + count − 1 only (one character's, for the viewer's picked character).
@@ -164,6 +169,7 @@ class CrowdRenderer {
   // `crowd render --dump-poses` reads both every frame.
   mutable Buffer joints_readback_;
   mutable Buffer drive_results_readback_;
+  mutable Buffer rotations_readback_;
   std::unique_ptr<class OverlayLines> overlays_;
   std::unique_ptr<class SkinnedMeshes> meshes_;
 

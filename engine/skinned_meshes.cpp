@@ -19,7 +19,7 @@ namespace {
 struct MeshPush {
   std::uint32_t joint_base;
   float shadow_radius;
-  std::uint32_t pad0, pad1;
+  std::uint32_t instance_base, pad1;
 };
 static_assert(sizeof(MeshPush) == 16, "shaders/include/mesh_push.glsl");
 
@@ -100,15 +100,15 @@ SkinnedMeshes::SkinnedMeshes(const Context& context, const retarget::Scene& scen
     args.index_count = static_cast<std::uint32_t>(mesh->indices.size());
     args.first_index = static_cast<std::uint32_t>(indices.size());
     args.vertex_offset = static_cast<std::int32_t>(vertices.size());
-    args.first_instance = instances;
+    args.instance_base = instances;
     args.shadow_vertex_count = 6;
-    args.shadow_first_instance = instances;
     initial_args_.push_back(args);
     instances += per_kind_characters[k];
     for (const auto& v : mesh->vertices) vertices.push_back(pack_vertex(v));
     indices.insert(indices.end(), mesh->indices.begin(), mesh->indices.end());
     Kind kind;
     kind.joint_base = base;
+    kind.instance_base = args.instance_base;
     kind.shadow_radius = shadow_radius(*mesh);
     kind.triangles = static_cast<std::uint32_t>(mesh->indices.size() / 3);
     kinds_.push_back(std::move(kind));
@@ -234,7 +234,7 @@ void SkinnedMeshes::record_draws(VkCommandBuffer cmd, VkDescriptorSet crowd_set)
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &crowd_set, 0, nullptr);
   };
   const auto push = [&](const Kind& kind) {
-    const MeshPush values{kind.joint_base, kind.shadow_radius, 0u, 0u};
+    const MeshPush values{kind.joint_base, kind.shadow_radius, kind.instance_base, 0u};
     vkCmdPushConstants(cmd, pipeline_layout_.get(), VK_SHADER_STAGE_ALL, 0, sizeof(values), &values);
   };
   constexpr VkDeviceSize kStride = sizeof(gpu::MeshDrawArgs);

@@ -66,6 +66,7 @@ class SkinnedMeshes {
  private:
   struct Kind {
     std::uint32_t joint_base = 0;  // first joint in the skeleton table
+    std::uint32_t instance_base = 0;  // first slot in the mesh-instance array
     float shadow_radius = 0.0f;    // m at scale 1
     std::uint32_t triangles = 0;
     std::unique_ptr<Image> texture;

@@ -292,7 +292,7 @@ void main() {
     uint m = kind.mesh.x - 1u;
     uint slot = atomicAdd(mesh_args.draws[m].instance_count, 1u);
     atomicAdd(mesh_args.draws[m].shadow_instance_count, 1u);
-    UintArray(frame.addresses[4].xy).values[mesh_args.draws[m].first_instance + slot] = c;
+    UintArray(frame.addresses[4].xy).values[mesh_args.draws[m].instance_base + slot] = c;
   }
 
   // 5. Statistics.

@@ -17,7 +17,7 @@ layout(location = 3) out vec3 out_world;
 vec3 rotate_y(vec3 v, float c, float s) { return vec3(c * v.x + s * v.z, v.y, -s * v.x + c * v.z); }
 
 void main() {
-  uint c = UintArray(frame.addresses[4].xy).values[gl_InstanceIndex];
+  uint c = UintArray(frame.addresses[4].xy).values[mesh_push.instance_base + gl_InstanceIndex];
   CharacterGpu character = CharacterArray(frame.addresses[0].xy).characters[c];
   MeshVertex vertex = MeshVertexArray(frame.addresses[4].zw).vertices[gl_VertexIndex];
   MeshJointArray mesh_joints = MeshJointArray(frame.addresses[5].xy);

@@ -5,7 +5,7 @@
 layout(push_constant) uniform MeshPush {
   uint joint_base;      // the kind's first joint in the skeleton table (MeshJoint array)
   float shadow_radius;  // m at scale 1: the ground shadow's radius
-  uint pad0;
+  uint instance_base;   // the kind's first slot in the mesh-instance array
   uint pad1;
 } mesh_push;
 #endif

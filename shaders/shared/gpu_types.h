@@ -237,18 +237,20 @@ struct MeshJoint {
 
 // One skinned mesh kind's draws: vkCmdDrawIndexedIndirect arguments for the mesh, then
 // vkCmdDrawIndirect arguments for the characters' ground shadows (at byte 20), filled by the
-// compute pass (instance counts) from what the host resets every frame.
+// compute pass (instance counts) from what the host resets every frame. Both first instances
+// stay 0 (a non-zero one needs the drawIndirectFirstInstance feature): the kind's range of the
+// instance array starts at instance_base, which the draws also get as a push constant.
 struct MeshDrawArgs {
   uint index_count;
   uint instance_count;
   uint first_index;
   int vertex_offset;
-  uint first_instance;         // this kind's first slot in the mesh-instance array
+  uint first_instance;         // 0
   uint shadow_vertex_count;    // 6: one ground quad
   uint shadow_instance_count;
   uint shadow_first_vertex;
-  uint shadow_first_instance;
-  uint pad0;
+  uint shadow_first_instance;  // 0
+  uint instance_base;          // this kind's first slot in the mesh-instance array
   uint pad1;
   uint pad2;
 };

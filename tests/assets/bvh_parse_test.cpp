@@ -149,6 +149,21 @@ TEST(BvhParse, MalformedFilesAreRejectedNamingFileAndLine) {
   EXPECT_THAT(parse_error(""), StartsWith("bad.bvh:1: expected HIERARCHY at the start of the file, got the end of the file"));
 }
 
+TEST(BvhParse, AHierarchyDeeperThanAnySkeletonIsRefusedNotOverflowingTheStack) {
+  // 100 000 nested joints would take the recursive reader far past its stack.
+  std::string text = "HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\nCHANNELS 3 Xrotation Yrotation Zrotation\n";
+  for (int i = 0; i < 100000; ++i) text += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 1 0\nCHANNELS 3 Xrotation Yrotation Zrotation\n";
+  EXPECT_THAT(parse_error(text), StartsWith("bad.bvh:4098: expected at most 1024 joints in the hierarchy, got more"));
+  // 1024 joints are read.
+  std::string deep = "HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\nCHANNELS 3 Xrotation Yrotation Zrotation\n";
+  for (int i = 1; i < 1024; ++i) deep += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 1 0\nCHANNELS 3 Xrotation Yrotation Zrotation\n";
+  for (int i = 0; i < 1024; ++i) deep += "}\n";
+  deep += "MOTION\nFrames: 1\nFrame Time: 0.1\n";
+  for (int i = 0; i < 3 * 1024; ++i) deep += "0 ";
+  deep += "\n";
+  EXPECT_EQ(parse_bvh(deep, "deep.bvh").joints.size(), 1024u);
+}
+
 TEST(BvhParse, AMissingFileIsNamed) {
   EXPECT_THAT(input_error([] { (void)load_bvh("/nonexistent/clip.bvh"); }), HasSubstr("/nonexistent/clip.bvh"));
 }

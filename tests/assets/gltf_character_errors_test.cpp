@@ -113,6 +113,27 @@ TEST(GltfCharacterErrors, WeightsSummingToZero) {
   EXPECT_THAT(load_error(path), HasSubstr(path.string() + ": mesh 0 primitive 0: vertex 0: expected WEIGHTS_0 summing to more than 0"));
 }
 
+TEST(GltfCharacterErrors, NegativeWeights) {
+  tinygltf::Model model = chain_character(3);
+  model.meshes[0].primitives[0].attributes["WEIGHTS_0"] = add_accessor(
+      model, std::vector<float>{1.5f, -0.5f, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT);
+  const auto path = write_glb(model, "negative_weights.glb");
+  EXPECT_THAT(load_error(path), HasSubstr(path.string() + ": mesh 0 primitive 0: vertex 0: expected WEIGHTS_0 of at least 0, got -0.5"));
+}
+
+TEST(GltfCharacterErrors, AnAccessorCountPastAnyCharacterIsRefusedBeforeAllocating) {
+  // No buffer view: zeros of `count` elements, which a hostile count would make enormous (or,
+  // times 4 components, wrap round to a small allocation that sparse values then overrun).
+  for (const std::size_t count : {std::size_t{1} << 62, std::size_t{100000000000}}) {
+    tinygltf::Model model = chain_character(3);
+    const int weights = model.meshes[0].primitives[0].attributes["WEIGHTS_0"];
+    model.accessors[static_cast<std::size_t>(weights)].bufferView = -1;
+    model.accessors[static_cast<std::size_t>(weights)].count = count;
+    const auto path = write_glb(model, "huge_count.glb");
+    EXPECT_THAT(load_error(path), AllOf(HasSubstr(path.string()), HasSubstr("expected at most 16777216 elements")));
+  }
+}
+
 TEST(GltfCharacterErrors, TooFewInverseBindMatrices) {
   tinygltf::Model model = chain_character(3);
   model.skins[0].inverseBindMatrices = add_accessor(

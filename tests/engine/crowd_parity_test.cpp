@@ -37,6 +37,11 @@ constexpr float kRelativeTolerance = 1e-4f;  // × the character's longest drive
 // every character with no limited chain, to the one above. Measured worst: 1.6e-4 (tentacles).
 constexpr float kLimitedRelativeTolerance = 3e-4f;
 const int kFrames[] = {0, 7, 23, 41};
+// |q_gpu · q_cpu| at least 1 minus this: 1.6° between the two rotations. A two-bone chain's
+// root turns about its own bone by what the elbow's pole direction gives, which float rounding
+// moves most when the arm is nearly straight: measured worst 3.3e-5 (0.9°, a mirrored shoulder),
+// where a wrong rotation is off by tens of degrees.
+constexpr float kRotationTolerance = 1e-4f;
 
 // A builtin-relative scene (the curve resolves to the shipped curves/hand_wave.json).
 Scene scene_from(const std::string& characters, const std::string& motion_extra = "") {
@@ -54,6 +59,10 @@ struct ParityReport {
   std::size_t outcomes_off = 0;     // mapping cases or drop flags that disagree
   std::size_t dropped = 0;          // targets the CPU dropped (reach "drop")
   std::size_t limited_characters = 0;
+  std::size_t rotations_compared = 0;  // joints of kinds whose rotations the pass keeps
+  std::size_t rotations_off = 0;       // more than kRotationTolerance from the CPU's
+  float worst_rotation = 0.0f;         // largest 1 − |q_gpu · q_cpu|
+  std::string worst_rotation_where;
   float worst_relative = 0.0f;      // largest joint distance / chain length
   std::string worst_where;
 };
@@ -88,6 +97,7 @@ ParityReport compare(const Scene& scene, const std::vector<Character>& cpu_chara
     for (const int frame : kFrames) {
       renderer.render_frame(frame);
       const auto joints = renderer.read_joint_positions();
+      const auto rotations = renderer.read_joint_rotations();
       const auto results = renderer.read_drive_results();
       const float seconds = crowd::retarget::frame_seconds(scene.render, frame);
       for (std::size_t c = 0; c < cpu_characters.size(); ++c) {
@@ -122,6 +132,27 @@ ParityReport compare(const Scene& scene, const std::vector<Character>& cpu_chara
             }
           }
         }
+        // The rotations a skinned mesh follows: the GPU's against the CPU reference's, up to sign.
+        if (!rotations.empty() && (renderer.data().kinds[layout.kind].drive_info.z & 2u) != 0u) {
+          const auto& skeleton = scene.characters.kinds[static_cast<std::size_t>(character.kind)].skeleton;
+          const auto rest = skeleton.rest_offsets(crowd::retarget::character_proportions(scene.characters, character));
+          std::vector<glm::vec3> positions(joint_count);
+          std::vector<glm::quat> cpu_rotations(joint_count);
+          std::vector<DrivePose> drives(retargets[c].size());
+          crowd::retarget::PoseScratch scratch;
+          crowd::retarget::pose_character(motion, character, retargets[c], rest, seconds, positions, cpu_rotations, drives,
+                                          scratch);
+          for (std::size_t j = 0; j < joint_count; ++j) {
+            ++report.rotations_compared;
+            const float off = 1.0f - std::abs(glm::dot(rotations[layout.first_joint + j], cpu_rotations[j]));
+            if (off > kRotationTolerance) ++report.rotations_off;
+            if (off > report.worst_rotation) {
+              report.worst_rotation = off;
+              report.worst_rotation_where = "frame " + std::to_string(frame) + " character " + std::to_string(c) + " joint " +
+                                            std::to_string(j) + " (" + skeleton.joints[j].name + ")";
+            }
+          }
+        }
         for (std::size_t d = 0; d < cpu_drives.size(); ++d) {
           const auto& gpu = results[layout.first_drive + d];
           if (std::abs(gpu.error - cpu_drives[d].ik.error) > tolerance) ++report.errors_off;
@@ -149,6 +180,8 @@ ParityReport expect_parity(const Scene& scene, std::size_t minimum_characters = 
   EXPECT_EQ(report.errors_off, 0u);
   EXPECT_EQ(report.clamps_off, 0u);
   EXPECT_EQ(report.outcomes_off, 0u);
+  EXPECT_EQ(report.rotations_off, 0u) << "of " << report.rotations_compared << " joint rotations; worst 1 - |dot| "
+                                       << report.worst_rotation << " at " << report.worst_rotation_where;
   std::printf("parity: %zu joints, %zu character-frames held by limits, worst %.3g × chain length (%s)\n",
               report.joints_compared, report.limited_characters, report.worst_relative, report.worst_where.c_str());
   return report;
@@ -258,6 +291,7 @@ TEST(CrowdParity, SkinnedGltfCharactersWithEveryJointTurned) {
        "chain": "tail"}],
     "scale": {"min": 0.7, "max": 1.3}, "facing_jitter_deg": 180})"));
   EXPECT_GT(report.joints_compared, 1000u * 19u);
+  EXPECT_GT(report.rotations_compared, 1000u * 19u) << "every joint of a mesh kind has its rotation compared";
 }
 
 TEST(CrowdParity, AWrongShaderInputIsCaught) {

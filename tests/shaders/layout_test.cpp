@@ -129,7 +129,7 @@ TEST(SharedLayout, MeshDrawArgs) {
                  CROWD_MEMBER(MeshDrawArgs, first_index), CROWD_MEMBER(MeshDrawArgs, vertex_offset),
                  CROWD_MEMBER(MeshDrawArgs, first_instance), CROWD_MEMBER(MeshDrawArgs, shadow_vertex_count),
                  CROWD_MEMBER(MeshDrawArgs, shadow_instance_count), CROWD_MEMBER(MeshDrawArgs, shadow_first_vertex),
-                 CROWD_MEMBER(MeshDrawArgs, shadow_first_instance), CROWD_MEMBER(MeshDrawArgs, pad0),
+                 CROWD_MEMBER(MeshDrawArgs, shadow_first_instance), CROWD_MEMBER(MeshDrawArgs, instance_base),
                  CROWD_MEMBER(MeshDrawArgs, pad1), CROWD_MEMBER(MeshDrawArgs, pad2)});
   // Both indirect commands must be where Vulkan reads them: the mesh's at 0, the shadows' at 20.
   EXPECT_EQ(offsetof(crowd::gpu::MeshDrawArgs, first_instance), offsetof(VkDrawIndexedIndirectCommand, firstInstance));

@@ -15,10 +15,16 @@ class OutputError : public std::runtime_error {
 };
 
 // Writes `bytes` to `path` atomically. Throws OutputError naming the path on failure (and
-// removes the temporary file). No fsync: the rename protects against crashes of this process,
+// removes the temporary file), and when `path` is anything but a regular file or nothing (a
+// symbolic link, a device, a pipe, a folder), which the rename would replace. No fsync: the rename protects against crashes of this process,
 // not against power loss, which is the right trade for hundreds of frames a minute.
 void write_file_atomically(const std::filesystem::path& path, std::span<const unsigned char> bytes);
 void write_file_atomically(const std::filesystem::path& path, std::string_view text);
+
+// OutputError unless `path` is a regular file or nothing: what a rename of a finished output onto
+// it may replace. A device node, a pipe or a symbolic link (not what it points to) would be
+// replaced by a regular file. Every output's final rename checks it first.
+void check_replaceable(const std::filesystem::path& path);
 
 // The temporary name used for `path` ("<name>.tmp-<pid>"), so callers can clean up after a failure.
 std::filesystem::path temporary_name(const std::filesystem::path& path);

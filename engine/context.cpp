@@ -4,9 +4,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "engine/vulkan_error.h"
+#include "retarget/input_error.h"
 
 namespace crowd::engine {
 
@@ -90,8 +92,17 @@ std::optional<std::string> unsuitable(VkPhysicalDevice device, std::uint32_t* qu
 }  // namespace
 
 ContextOptions options_from_environment(ContextOptions options) {
-  if (const char* value = std::getenv("CROWD_VALIDATE"); value && std::strcmp(value, "0") != 0 && *value)
-    options.validation = true;
+  // A switch reads as one: "false" or "off" must not turn validation on, and a typo is said.
+  if (const char* value = std::getenv("CROWD_VALIDATE"); value && *value) {
+    const std::string text(value);
+    if (text == "1" || text == "true" || text == "on") {
+      options.validation = true;
+    } else if (text != "0" && text != "false" && text != "off") {
+      std::string shown;
+      for (const char c : text.substr(0, 32)) shown += (c >= 0x20 && c < 0x7f) ? c : '?';  // nothing raw reaches the terminal
+      throw retarget::InputError("CROWD_VALIDATE=" + shown + ": expected 0, 1, false, true, off or on");
+    }
+  }
   if (const char* value = std::getenv("CROWD_DEVICE"); value && *value && options.device_filter.empty())
     options.device_filter = value;
   return options;

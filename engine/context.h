@@ -35,7 +35,8 @@ struct ContextOptions {
   bool swapchain = false;
 };
 
-// Reads CROWD_VALIDATE=1 and CROWD_DEVICE=name from the environment on top of `options`.
+// Reads CROWD_VALIDATE (1, true or on: validation; 0, false or off: as `options` says; anything
+// else: InputError) and CROWD_DEVICE=name from the environment on top of `options`.
 ContextOptions options_from_environment(ContextOptions options);
 
 struct DeviceFacts {

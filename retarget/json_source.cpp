@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -336,8 +337,42 @@ std::string JsonPath::dotted() const {
   return out;
 }
 
+namespace {
+
+// Deeper than any scene, skeleton or curve file nests (they nest four or five levels); the
+// readers that walk a document recurse per level, so a hostile depth must stop here.
+constexpr int kMaxJsonDepth = 128;
+
+// The offset of the bracket that opens level kMaxJsonDepth + 1, outside strings, if any.
+std::optional<std::size_t> too_deep(std::string_view text) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) return i;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 JsonSource::JsonSource(std::string_view text, std::string source_name)
     : text_(text), source_name_(std::move(source_name)) {
+  if (const auto at = too_deep(text_)) {
+    const TextPosition where = position_of_offset(text_, *at);
+    throw InputError(source_name_ + ':' + std::to_string(where.line) + ':' + std::to_string(where.column) +
+                     ": expected arrays and objects nested at most " + std::to_string(kMaxJsonDepth) +
+                     " deep, got deeper");
+  }
   try {
     root_ = nlohmann::json::parse(text_);
   } catch (const nlohmann::json::parse_error& e) {

@@ -148,6 +148,7 @@ void AnimationExport::commit() {
   if (bvh_) bvh_->commit();
   if (!gltf_temporary_.path.empty()) {
     std::error_code error;
+    engine::check_replaceable(gltf_path_);
     fs::rename(gltf_temporary_.path, gltf_path_, error);
     if (error) throw engine::OutputError("--export-gltf " + gltf_path_.string() + ": " + error.message());
     gltf_temporary_.path.clear();

@@ -40,6 +40,8 @@ OutputFolder::~OutputFolder() {
 
 void OutputFolder::commit() {
   std::error_code error;
+  // Every destination first, so that a refusal moves nothing.
+  for (const auto& entry : fs::directory_iterator(staging_, error)) engine::check_replaceable(folder_ / entry.path().filename());
   for (const auto& entry : fs::directory_iterator(staging_, error)) {
     fs::rename(entry.path(), folder_ / entry.path().filename(), error);
     if (error)

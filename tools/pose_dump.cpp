@@ -45,6 +45,12 @@ PoseDump::PoseDump(std::filesystem::path path, const retarget::Scene& scene)
       scene_(scene),
       motion_(std::make_unique<retarget::CrowdMotion>(scene)) {
   csv_ = path_.extension() == ".csv";
+  // Before the first frame, not after the last: a dump that could not replace its path fails now.
+  try {
+    engine::check_replaceable(path_);
+  } catch (const engine::OutputError& e) {
+    throw engine::OutputError(std::string("--dump-poses ") + e.what());
+  }
   out_.open(temporary_, std::ios::binary | std::ios::trunc);
   if (!out_) throw engine::OutputError("--dump-poses " + path_.string() + ": cannot create the file");
   if (csv_) out_ << "frame,character,kind,item,index,x,y,z,error,clamped,reach,case,qx,qy,qz,qw\n";
@@ -144,6 +150,7 @@ void PoseDump::commit() {
   out_.close();
   if (!out_) throw engine::OutputError("--dump-poses " + path_.string() + ": writing failed (disk full?)");
   std::error_code error;
+  engine::check_replaceable(path_);
   std::filesystem::rename(temporary_, path_, error);
   if (error) throw engine::OutputError("--dump-poses " + path_.string() + ": " + error.message());
   committed_ = true;

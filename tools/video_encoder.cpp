@@ -53,6 +53,12 @@ void encode_video(const std::filesystem::path& ffmpeg, const std::filesystem::pa
                               std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
   }
   std::error_code error;
+  try {
+    engine::check_replaceable(output);
+  } catch (const engine::OutputError&) {
+    std::filesystem::remove(temporary, error);
+    throw;
+  }
   std::filesystem::rename(temporary, output, error);
   if (error) throw engine::OutputError("--video " + output.string() + ": " + error.message());
 }

@@ -38,7 +38,16 @@ case "$case_name" in
     expect_status "$(run)" 2
     expect_status "$(run frobnicate)" 2 ;;
   info)
-    expect_status "$(run info --validate)" 0; expect_in stdout "llvmpipe"; expect_in stdout "max storage buffer range" ;;
+    expect_status "$(run info --validate)" 0; expect_in stdout "llvmpipe"; expect_in stdout "max storage buffer range"
+    # CROWD_VALIDATE reads as a switch: false and off mean off, a typo is refused.
+    for off in 0 false off; do
+      expect_status "$(CROWD_VALIDATE=$off run info)" 0; expect_match stdout "^validation: +off"
+    done
+    for on in 1 true on; do
+      expect_status "$(CROWD_VALIDATE=$on run info)" 0; expect_match stdout "^validation: +on"
+    done
+    expect_status "$(CROWD_VALIDATE=maybe run info)" 2
+    expect_in stderr "CROWD_VALIDATE=maybe: expected 0, 1, false, true, off or on" ;;
   render_default)
     expect_status "$(run render --validate -o out --frames 0-4 --size 320x180)" 0
     for f in 0 1 2 3 4; do [[ -s out/frame_0000$f.png ]] || fail "out/frame_0000$f.png missing"; done
@@ -87,7 +96,17 @@ PY
   malformed_scene)
     printf '{\n  "characters": {\n    "count": 5,\n  }\n}\n' > bad.json
     expect_status "$(run render bad.json -o out)" 2
-    expect_in stderr "bad.json:4"; expect_nothing_written out ;;
+    expect_in stderr "bad.json:4"; expect_nothing_written out
+    # Nested 100,000 deep: refused with its position, not a stack overflow.
+    python3 -c 'print("{\"characters\": " + "[" * 100000 + "]" * 100000 + "}")' > deep.json
+    expect_status "$(run render deep.json -o out)" 2
+    expect_in stderr "deep.json:1:143: expected arrays and objects nested at most 128 deep"; expect_nothing_written out
+    # A FIFO as the scene or the curve: refused at once instead of waiting for a writer.
+    mkfifo pipe.json pipe.csv
+    expect_status "$(timeout 60 "$crowd" render pipe.json -o out >stdout 2>stderr; echo $?)" 2
+    expect_in stderr "pipe.json: cannot read scene"; expect_in stderr "expected a regular file, got a FIFO"
+    expect_status "$(timeout 60 "$crowd" curve vectorize pipe.csv -o curve.json >stdout 2>stderr; echo $?)" 2
+    expect_in stderr "expected a regular file, got a FIFO"; expect_nothing_written out; expect_nothing_written curve.json ;;
   unknown_field)
     printf '{\n  "characters": {"count": 5, "colour": [1, 0, 0]}\n}\n' > bad.json
     expect_status "$(run render bad.json -o out)" 2
@@ -108,7 +127,20 @@ PY
     expect_status "$(run render -o blocker/out)" 2
     expect_in stderr "blocker/out"; [[ "$(cat blocker)" == "a file" ]] || fail "blocker was modified"
     expect_status "$(run render -o /proc/crowd-cannot-write-here)" 2   # fails even as root
-    expect_in stderr "/proc/crowd-cannot-write-here" ;;
+    expect_in stderr "/proc/crowd-cannot-write-here"
+    # An output that is a symbolic link, a pipe or a device is refused, and left as it was: the
+    # final rename would replace it (run as root, it replaced a device node).
+    python3 -c 'print("x,y"); [print(f"{i/20},{(i/20)**2}") for i in range(12)]' > curve.csv
+    echo "theirs" > theirs.json; ln -s theirs.json link.json; mkfifo pipe.json
+    expect_status "$(run curve vectorize curve.csv -o link.json)" 2
+    expect_in stderr "link.json: is a symbolic link; an output replaces only a regular file"
+    [[ -L link.json && "$(cat theirs.json)" == "theirs" ]] || fail "the link or its target was replaced"
+    expect_status "$(timeout 60 "$crowd" curve vectorize curve.csv -o pipe.json >stdout 2>stderr; echo $?)" 2
+    expect_in stderr "pipe.json: is a FIFO"; [[ -p pipe.json ]] || fail "the FIFO was replaced"
+    # A pose dump that could not be written is refused before the first frame, leaving nothing.
+    expect_status "$(run render -o frames --frames 0-1 --size 64x64 --dump-poses link.json)" 2
+    expect_in stderr "--dump-poses link.json: is a symbolic link"; expect_nothing_written frames
+    [[ -L link.json ]] || fail "the link was replaced" ;;
   too_many_characters)
     # The scene's limit is 10 000 000; the device's is lower: refused with the numbers, before
     # the output folder (or its parents) exist.

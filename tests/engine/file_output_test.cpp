@@ -2,6 +2,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
+
+#include <sys/stat.h>
 
 #include <gtest/gtest.h>
 
@@ -41,6 +44,35 @@ TEST(AtomicFile, FailureNamesThePathAndLeavesNothing) {
     EXPECT_NE(std::string(error.what()).find(target.string()), std::string::npos) << error.what();
   }
   EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 0);
+  fs::remove_all(folder);
+}
+
+TEST(AtomicFile, ReplacesOnlyARegularFileNeverALinkAPipeOrAFolder) {
+  const auto folder = fresh_folder("kinds");
+  std::ofstream(folder / "theirs.txt") << "theirs\n";
+  fs::create_symlink(folder / "theirs.txt", folder / "link.txt");
+  ASSERT_EQ(::mkfifo((folder / "pipe.txt").c_str(), 0600), 0);
+  fs::create_directory(folder / "sub");
+  for (const auto& [name, what] : {std::pair{"link.txt", "is a symbolic link"}, std::pair{"pipe.txt", "is a FIFO (named pipe)"},
+                                   std::pair{"sub", "is a folder"}}) {
+    try {
+      crowd::engine::write_file_atomically(folder / name, std::string_view("ours\n"));
+      ADD_FAILURE() << name << " was replaced";
+    } catch (const crowd::engine::OutputError& error) {
+      EXPECT_NE(std::string(error.what()).find(what), std::string::npos) << error.what();
+    }
+  }
+  // Each is still what it was, the link's target untouched, and no temporary is left.
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(folder / "link.txt")));
+  EXPECT_TRUE(fs::is_fifo(fs::symlink_status(folder / "pipe.txt")));
+  EXPECT_TRUE(fs::is_directory(folder / "sub"));
+  std::ifstream in(folder / "theirs.txt");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), "theirs\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 4);
+  // A regular file is replaced.
+  crowd::engine::write_file_atomically(folder / "theirs.txt", std::string_view("ours\n"));
   fs::remove_all(folder);
 }
 

@@ -208,3 +208,20 @@ TEST(JsonField, LongValuesAreShortenedInMessages) {
 
 }  // namespace
 }  // namespace crowd::retarget
+
+namespace crowd::retarget {
+namespace {
+
+TEST(JsonSourceDepth, NestingPastTheLimitIsRefusedWithItsPositionNotAStackOverflow) {
+  const std::string deep = "{\"a\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  EXPECT_THAT([&] { JsonSource source(deep, "deep.json"); },
+              ThrowsMessage<InputError>(HasSubstr("deep.json:1:134: expected arrays and objects nested at most 128 deep, got deeper")));
+  // Exactly at the limit is read; brackets inside strings do not count.
+  const std::string at_limit = "{\"a\": " + std::string(127, '[') + std::string(127, ']') + ", \"s\": \"[[[[\\\"{{{{\"}";
+  EXPECT_NO_THROW(JsonSource(at_limit, "limit.json"));
+  const std::string one_more = "{\"a\": " + std::string(128, '[') + std::string(128, ']') + "}";
+  EXPECT_THROW(JsonSource(one_more, "over.json"), InputError);
+}
+
+}  // namespace
+}  // namespace crowd::retarget

@@ -438,7 +438,7 @@ TEST_F(SceneFileTest, MissingFileIsNamed) {
 }
 
 TEST_F(SceneFileTest, DirectoryIsNotAScene) {
-  EXPECT_EQ(error_of_file(dir_), dir_.string() + ": cannot read scene file: Is a directory");
+  EXPECT_EQ(error_of_file(dir_), dir_.string() + ": cannot read scene file: expected a regular file, got a folder");
 }
 
 TEST_F(SceneFileTest, ErrorsInAFileNameItWithTheLine) {

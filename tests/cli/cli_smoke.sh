@@ -140,7 +140,12 @@ PY
     # A pose dump that could not be written is refused before the first frame, leaving nothing.
     expect_status "$(run render -o frames --frames 0-1 --size 64x64 --dump-poses link.json)" 2
     expect_in stderr "--dump-poses link.json: is a symbolic link"; expect_nothing_written frames
-    [[ -L link.json ]] || fail "the link was replaced" ;;
+    [[ -L link.json ]] || fail "the link was replaced"
+    # A dump naming an existing folder: refused before any frame renders (it used to fill the
+    # output folder first).
+    mkdir poses
+    expect_status "$(run render -o frames --frames 0-1 --size 64x64 --dump-poses poses)" 2
+    expect_in stderr "--dump-poses poses: is a folder"; expect_nothing_written frames ;;
   too_many_characters)
     # The scene's limit is 10 000 000; the device's is lower: refused with the numbers, before
     # the output folder (or its parents) exist.

@@ -162,10 +162,8 @@ void CrowdRenderer::create_buffers() {
   drive_buffer_ = device_buffer(bytes_of(data_.drives), kAddressed, "crowd.drives");
   joints_world_buffer_ = device_buffer(data_.joint_count * sizeof(gpu::vec4), kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                        "crowd.joints_world");
-  // Scratch rotations only for kinds with joints hanging off a chain (KindGpu::drive_info).
-  const bool rotations = std::any_of(data_.kinds.begin(), data_.kinds.end(),
-                                     [](const gpu::KindGpu& k) { return (k.drive_info.z & 2u) != 0u; });
-  joint_rotation_buffer_ = device_buffer(rotations ? data_.joint_count * sizeof(gpu::vec4) : 16,
+  // Scratch rotations only for kinds whose joints the pass turns (KindGpu::drive_info).
+  joint_rotation_buffer_ = device_buffer(tracks_rotations() ? data_.joint_count * sizeof(gpu::vec4) : 16,
                                          kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "crowd.joint_rotations");
   drive_result_buffer_ = device_buffer(data_.drive_count * sizeof(gpu::DriveResultGpu),
                                        kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "crowd.drive_results");
@@ -405,10 +403,12 @@ std::uint64_t CrowdRenderer::device_bytes() const {
   return total;
 }
 
+bool CrowdRenderer::tracks_rotations() const {
+  return std::any_of(data_.kinds.begin(), data_.kinds.end(), [](const gpu::KindGpu& k) { return (k.drive_info.z & 2u) != 0u; });
+}
+
 std::vector<glm::quat> CrowdRenderer::read_joint_rotations() const {
-  const bool rotations = std::any_of(data_.kinds.begin(), data_.kinds.end(),
-                                     [](const gpu::KindGpu& k) { return (k.drive_info.z & 2u) != 0u; });
-  if (!rotations) return {};
+  if (!tracks_rotations()) return {};
   const auto values = read_back<gpu::vec4>(joint_rotation_buffer_, rotations_readback_, 0, data_.joint_count,
                                            "crowd.joint_rotations.readback");
   std::vector<glm::quat> out;

@@ -119,6 +119,8 @@ class CrowdRenderer {
   std::vector<gpu::DriveResultGpu> read_drive_results(std::uint64_t first, std::uint64_t count) const;
 
  private:
+  // Whether any kind has joints the compute pass turns (a skinned mesh, joints off a chain).
+  bool tracks_rotations() const;
   void create_buffers();
   void create_pipelines();
   void create_descriptors();

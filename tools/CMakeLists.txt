@@ -19,6 +19,7 @@ add_library(crowd_cli STATIC
   frame_range.cpp
   frame_statistics.cpp
   output_folder.cpp
+  output_paths.cpp
   pose_dump.cpp
   reach_tally.cpp
   progress.cpp

@@ -33,6 +33,7 @@
 #include "tools/commands.h"
 #include "tools/exit_codes.h"
 #include "tools/frame_range.h"
+#include "tools/output_paths.h"
 #include "tools/output_folder.h"
 #include "tools/progress.h"
 #include "tools/standard_model.h"
@@ -72,20 +73,6 @@ struct AcquireCli {
 glm::dvec3 vec3_option(const std::string& text, const std::string& option) {
   const auto v = parse_numbers(text, 3, option, "X,Y,Z in metres, e.g. 0.3,1.4,1.5");
   return {v[0], v[1], v[2]};
-}
-
-// An output file is checked before any work: its folder exists and it is not a folder itself.
-void check_output_file(const std::string& path, const std::string& option) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  if (fs::is_directory(path, error)) throw InputError(option + " " + path + ": is a folder, expected a file to write");
-  const fs::path parent = fs::absolute(path, error).parent_path();
-  if (!fs::is_directory(parent, error)) throw InputError(option + " " + path + ": no folder " + parent.string() + " to write it in");
-}
-
-bool same_file(const std::string& a, const std::string& b) {
-  std::error_code error;
-  return std::filesystem::equivalent(a, b, error);
 }
 
 // The camera, model and frame rate, from the scene or piece by piece; options given override
@@ -244,14 +231,13 @@ int run_acquire(const AcquireCli& cli) {
              {cli.fov_deg.has_value(), "--fov-deg"}, {!cli.intrinsics.empty(), "--intrinsics"},
              {!cli.marker_color.empty(), "--marker-color"}})
       if (given) throw InputError(std::string(option) + ": applies to tracking frames, not to --image");
-    if (same_file(cli.output, cli.image)) throw InputError("-o " + cli.output + ": is the drawing itself");
+    check_not_input(cli.output, "-o", cli.image, "the drawing");
     return run_drawing(cli);
   }
-  if (same_file(cli.output, cli.input)) throw InputError("-o " + cli.output + ": is the input itself");
+  check_not_input(cli.output, "-o", cli.input, "the input");
   if (!cli.preview.empty() && same_file(cli.preview, cli.input))
     throw InputError("--preview " + cli.preview + ": is the input folder; annotated frames go into a folder of their own");
-  if (!cli.background.empty() && same_file(cli.output, cli.background))
-    throw InputError("-o " + cli.output + ": is the --background image");
+  if (!cli.background.empty()) check_not_input(cli.output, "-o", cli.background, "the --background image");
 
   const acquire::CaptureRig rig = make_rig(cli);
   const acquire::AcquireOptions options = make_options(cli, rig);

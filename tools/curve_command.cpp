@@ -29,6 +29,7 @@
 #include "tools/curve_input.h"
 #include "tools/exit_codes.h"
 #include "tools/frame_range.h"
+#include "tools/output_paths.h"
 
 namespace crowd::tools {
 
@@ -134,6 +135,10 @@ void print_metrics(const retarget::DominantPointMetrics& m, retarget::ErrorMeasu
 }
 
 int run_vectorize(const VectorizeCli& cli) {
+  if (!cli.output.empty()) {
+    check_output_file(cli.output, "-o");
+    check_not_input(cli.output, "-o", cli.input.path, "the curve it reads");
+  }
   const auto raw = read_curve_input(cli.input);
   const auto options = vector_curve_options(cli, raw);
   const auto built = retarget::build_vector_curve(raw, options);

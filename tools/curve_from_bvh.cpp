@@ -19,6 +19,7 @@
 #include "retarget/input_error.h"
 #include "tools/exit_codes.h"
 #include "tools/frame_range.h"
+#include "tools/output_paths.h"
 #include "tools/standard_model.h"
 
 namespace crowd::tools {
@@ -55,6 +56,8 @@ int run_from_bvh(const FromBvhCli& cli) {
   std::optional<float> units;
   if (!cli.units.empty()) units = assets::parse_bvh_units(cli.units, "--units");
 
+  check_output_file(cli.output, "-o");
+  check_not_input(cli.output, "-o", cli.input, "the BVH file");
   const assets::BvhMotion motion = assets::load_bvh(cli.input);
   options.metres_per_unit = units ? *units : assets::default_bvh_units(motion);
   if (range) {

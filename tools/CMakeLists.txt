@@ -18,6 +18,7 @@ add_library(crowd_cli STATIC
   render_command.cpp
   frame_range.cpp
   frame_statistics.cpp
+  interruption.cpp
   output_folder.cpp
   output_paths.cpp
   pose_dump.cpp

@@ -14,6 +14,7 @@
 #include "retarget/input_error.h"
 #include "tools/commands.h"
 #include "tools/exit_codes.h"
+#include "tools/interruption.h"
 #include "tools/version.h"
 
 int main(int argc, char** argv) {
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   // Scenes may name skeletons in other tools' files ("bvh:", "gltf:"); retarget/ reads them
   // through the readers assets/ registers.
   crowd::assets::register_kind_assets();
+  crowd::tools::install_interruption_handlers();
 
   using namespace crowd::tools;
   CLI::App app("VectorCrowd: one stored end-effector motion curve, retargeted onto a crowd of differently "
@@ -48,6 +50,10 @@ int main(int argc, char** argv) {
     for (const auto& command : commands)
       if (command.app->parsed()) return command.run();
     return kExitInternal;
+  } catch (const crowd::tools::Interrupted& error) {
+    // The destructors on the way here removed what this run staged: nothing is left behind.
+    std::fprintf(stderr, "crowd: %s; stopped, and nothing this run began writing was left behind\n", error.what());
+    return 128 + error.signal();
   } catch (const crowd::retarget::InputError& error) {
     std::fprintf(stderr, "crowd: %s\n", error.what());
     return kExitBadInput;

@@ -32,6 +32,8 @@
 #include "tools/frame_statistics.h"
 #include "tools/gpu_session.h"
 #include "tools/output_folder.h"
+#include "tools/interruption.h"
+#include "tools/output_paths.h"
 #include "tools/pose_dump.h"
 #include "tools/progress.h"
 #include "tools/reach_tally.h"
@@ -223,7 +225,10 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
   engine::CrowdRenderer renderer(*context, scene, characters, extent);
   OutputFolder output(options.output);
   std::unique_ptr<PoseDump> dump;
-  if (!options.dump_poses.empty()) dump = std::make_unique<PoseDump>(options.dump_poses, scene);
+  if (!options.dump_poses.empty()) {
+    if (!options.scene.empty()) check_not_input(options.dump_poses, "--dump-poses", options.scene, "the scene");
+    dump = std::make_unique<PoseDump>(options.dump_poses, scene);
+  }
   std::unique_ptr<AnimationExport> exports;
   if (options.exports.any() || !options.exports.characters.empty())
     exports = std::make_unique<AnimationExport>(options.exports, scene, characters, output);
@@ -233,6 +238,7 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
   Progress progress("rendering", frame_count);
   std::vector<FrameRecord> records;
   for (int frame = scene.render.first_frame; frame <= scene.render.last_frame; ++frame) {
+    throw_if_interrupted();
     const auto frame_start = std::chrono::steady_clock::now();
     FrameRecord record;
     record.frame = frame;
@@ -262,6 +268,7 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
   const Summary summary = summarize(records);
   engine::write_file_atomically(output.staged("stats.json"),
                                 stats_json(scene, *context, renderer, records, summary, reach, seconds).dump(2) + "\n");
+  throw_if_interrupted();  // the last moment at which nothing has been moved into place
   output.commit();
   if (dump) dump->commit();
   if (exports) exports->commit();

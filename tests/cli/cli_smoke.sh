@@ -144,6 +144,14 @@ PY
     # A dump naming an existing folder: refused before any frame renders (it used to fill the
     # output folder first).
     mkdir poses
+    # An output that is one of the run's inputs, under its own name or another.
+    cp curve.csv mine.csv; ln -s mine.csv other_name.csv
+    expect_status "$(run curve vectorize mine.csv -o mine.csv)" 2; expect_in stderr "-o mine.csv: is the curve it reads itself"
+    expect_status "$(run curve vectorize other_name.csv -o mine.csv)" 2; cmp -s mine.csv curve.csv || fail "the input curve was replaced"
+    cp "$source/scenes/paper_arms.json" scene.json; cp -r "$source/scenes/curves" curves
+    expect_status "$(run render scene.json -o frames --frames 0-1 --size 64x64 --dump-poses scene.json)" 2
+    expect_in stderr "--dump-poses scene.json: is the scene itself"; expect_nothing_written frames
+    cmp -s scene.json "$source/scenes/paper_arms.json" || fail "the scene was replaced"
     expect_status "$(run render -o frames --frames 0-1 --size 64x64 --dump-poses poses)" 2
     expect_in stderr "--dump-poses poses: is a folder"; expect_nothing_written frames ;;
   too_many_characters)
@@ -650,6 +658,11 @@ PY
     expect_status "$(run curve from-bvh missing.bvh --joint Hand --relative-to Arm -o out.csv)" 2
     expect_in stderr "missing.bvh"
     expect_nothing_written out.csv
+    # -o naming the clip itself: refused, the clip untouched.
+    cp good.bvh keep.bvh
+    expect_status "$(run curve from-bvh good.bvh --joint Hand --relative-to Hips -o good.bvh)" 2
+    expect_in stderr "-o good.bvh: is the BVH file itself"; cmp -s good.bvh keep.bvh || fail "the BVH was replaced"
+    rm keep.bvh
     expect_only good.bvh truncated.bvh count.bvh unknown.bvh nan.bvh few.bvh many.bvh more_frames.bvh fewer_frames.bvh ;;
   render_mocap_wave)
     # The stored CMU wave on a few humanoids and on the BVH's own skeleton.
@@ -666,6 +679,19 @@ for f in s["frames"]:
     assert f["missed_targets"] == 0 and f["max_effector_error_m"] < 0.01, f
 PY
     ;;
+  render_interrupted)
+    # SIGINT or SIGTERM halfway through: exit 130 or 143, one line, and nothing left behind: no
+    # output folder (this run created it), no staging folder, no temporary dump.
+    for signal in INT TERM; do
+      "$crowd" render -o out --characters 2000 --frames 0-59 --dump-poses poses.jsonl >stdout 2>stderr &
+      pid=$!
+      for _ in $(seq 100); do [[ -n "$(ls -A out 2>/dev/null)" ]] && break; sleep 0.1; done  # rendering has begun
+      sleep 1; kill -$signal $pid; status=0; wait $pid || status=$?
+      expected=$([[ $signal == INT ]] && echo 130 || echo 143)
+      expect_status "$status" "$expected"
+      expect_in stderr "nothing this run began writing was left behind"
+      expect_only
+    done ;;
   render_gltf_crowd)
     # Skinned glTF characters waving the CMU wave: near ones drawn as meshes, under validation.
     [[ -d "$source/../shared/data/characters" ]] || skip "the shared glTF characters are absent"

@@ -1,0 +1,31 @@
+#include "tools/interruption.h"
+
+#include <csignal>
+#include <string>
+
+namespace crowd::tools {
+namespace {
+
+volatile std::sig_atomic_t received = 0;
+
+extern "C" void on_signal(int signal) { received = signal; }
+
+}  // namespace
+
+Interrupted::Interrupted(int signal)
+    : std::runtime_error(signal == SIGINT ? "interrupted (SIGINT)" : "terminated (signal " + std::to_string(signal) + ")"),
+      signal_(signal) {}
+
+void install_interruption_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+void throw_if_interrupted() {
+  if (const int signal = received) throw Interrupted(signal);
+}
+
+}  // namespace crowd::tools

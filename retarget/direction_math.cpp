@@ -1,5 +1,6 @@
 #include "retarget/direction_math.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -7,7 +8,18 @@
 namespace crowd::retarget {
 
 glm::vec3 safe_normalize(glm::vec3 v, glm::vec3 fallback) {
-  const float length = glm::length(v);
+  float length = glm::length(v);
+  if (std::isinf(length)) {
+    // |v|² overflows float once a component passes ~1.8e19 (an IK target 1e30 away), and v / inf
+    // would be the zero vector, not a direction: scaled by its largest component first, every
+    // finite v keeps its direction.
+    const glm::vec3 magnitude = glm::abs(v);
+    const float largest = std::max(magnitude.x, std::max(magnitude.y, magnitude.z));
+    if (std::isfinite(largest)) {
+      v /= largest;
+      length = glm::length(v);
+    }
+  }
   return length > kMinDirectionLength ? v / length : fallback;
 }
 

@@ -1,6 +1,7 @@
 #include "retarget/ik_ccd.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
@@ -16,7 +17,11 @@ void turn_toward(std::span<glm::vec3> positions, std::size_t first, glm::vec3 ta
   const glm::vec3 to_target = target - pivot;
   if (!(glm::length(to_effector) > kMinDirectionLength && glm::length(to_target) > kMinDirectionLength))
     return;
-  const glm::quat turn = minimal_rotation(glm::normalize(to_effector), glm::normalize(to_target));
+  // glm::normalize squares its argument: for a target past ~1e19 m that overflows, the direction
+  // comes out zero and the joint would not turn at all; safe_normalize scales such a vector first.
+  const glm::vec3 toward = std::isinf(glm::dot(to_target, to_target)) ? safe_normalize(to_target, glm::vec3(0.0f))
+                                                                       : glm::normalize(to_target);
+  const glm::quat turn = minimal_rotation(glm::normalize(to_effector), toward);
   for (std::size_t k = first + 1; k < positions.size(); ++k)
     positions[k] = pivot + turn * (positions[k] - pivot);
 }

@@ -22,6 +22,7 @@
 // direction turns exactly about its axis.
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string>
@@ -98,6 +99,14 @@ ChainRig make_chain_rig(const Skeleton& skeleton, const Chain& chain, const Prop
 // fit the chain, and otherwise never allocates.
 namespace ik_detail {
 
+// |a − b| (m) for any finite a and b whose distance is a float: in float, as the GPU computes it,
+// unless the float sum of squares overflows (components past ~1.8e19, a target 1e30 away), which
+// would report an infinite error and distance for a target that is merely far.
+inline float distance_between(glm::vec3 a, glm::vec3 b) {
+  const float distance = glm::length(a - b);
+  return std::isinf(distance) ? static_cast<float>(glm::length(glm::dvec3(a) - glm::dvec3(b))) : distance;
+}
+
 // Throws unless positions has n + 1 entries, n >= 1, and the chain's spans have the sizes above;
 // `solver` names the caller in the message.
 void check_sizes(const IkChain& chain, std::span<const glm::vec3> positions, const char* solver);
@@ -154,27 +163,27 @@ IkResult solve_iteratively(const IkChain& chain, glm::vec3 target, const IkOptio
   const std::size_t n = chain.bones();
   const glm::vec3 root = positions[0];
   const ReachLimits reach = chain_reach(chain.lengths, root);
-  const float distance = glm::length(target - root);
+  const float distance = distance_between(target, root);
   const float tolerance = std::max(options.tolerance, 0.0f);
 
   IkResult result;
   if (!has_limits(chain) && distance >= reach.max_reach) {
     stretch_toward(chain, positions, target);
-    result.error = glm::length(positions[n] - target);
+    result.error = distance_between(positions[n], target);
     result.status = classify(result.error, tolerance, distance, reach, false);
     return result;
   }
 
   bend_if_straight(chain, positions, target);
   bool limited = place_outward(chain, positions, 0, chain.root_frame);
-  result.error = glm::length(positions[n] - target);
+  result.error = distance_between(positions[n], target);
   int stuck = 0;  // consecutive passes against a limit that brought the effector no closer
   while (result.error > tolerance && result.iterations < options.max_iterations) {
     ++result.iterations;
     const glm::vec3 previous = positions[n];
     const float previous_error = result.error;
     limited = pass(positions);
-    result.error = glm::length(positions[n] - target);
+    result.error = distance_between(positions[n], target);
     if (glm::length(positions[n] - previous) < kStallFraction * tolerance) break;
     // A pass that ends against a limit and does not bring the effector closer ends the solve:
     // with limits the passes can cycle around a target they cannot reach, and where such a

@@ -32,6 +32,10 @@ struct Hinge {
 // The hinge in the root frame's coordinates: the mid joint's own, or the virtual one from the pole.
 Hinge hinge_of(const IkChain& chain, glm::vec3 local_pole) {
   const glm::vec3 r0 = chain.rest_directions[0];
+  // The pole may have any length, but past ~1e19 its squared length overflows and its side would
+  // read as noise (inf is not more than a fraction of inf): only its direction counts, so such a
+  // pole is made unit first.
+  if (std::isinf(glm::dot(local_pole, local_pole))) local_pole = safe_normalize(local_pole, glm::vec3(0.0f));
   Hinge hinge;
   glm::vec3 axis;
   if (!chain.limits.empty() && chain.limits[1].kind == LimitKind::Hinge) {
@@ -195,7 +199,7 @@ IkResult solve_two_bone(const IkChain& chain, std::span<glm::vec3> positions, gl
   // Step 1: the distance, softened, then into [d_lo, d_hi].
   const glm::vec3 root = positions[0];
   const glm::vec3 to_target = target - root;
-  const float distance = glm::length(to_target);
+  const float distance = ik_detail::distance_between(target, root);
   float solved = distance;
   const float soften = std::clamp(options.soften, 0.0f, 1.0f);
   const float soft_start = std::max(range.high * (1.0f - soften), range.low);
@@ -229,7 +233,7 @@ IkResult solve_two_bone(const IkChain& chain, std::span<glm::vec3> positions, gl
   positions[2] = hinge_reachable && solved == distance ? target : positions[1] + frame * (turned_forearm * l2);
 
   IkResult result;
-  result.error = glm::length(positions[2] - target);
+  result.error = ik_detail::distance_between(positions[2], target);
   const bool length_reachable = distance >= std::fabs(l1 - l2) && distance <= l1 + l2;
   result.status = !length_reachable                       ? IkStatus::OutOfReach
                   : !hinge_reachable || solved < distance ? IkStatus::Limited

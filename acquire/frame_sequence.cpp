@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <optional>
 #include <system_error>
 #include <utility>
@@ -12,6 +13,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "retarget/input_error.h"
+#include "retarget/text_file.h"
 
 namespace crowd::acquire {
 namespace {
@@ -124,6 +126,9 @@ FrameSequence read_folder(const fs::path& folder, std::size_t limit) {
 }
 
 FrameSequence read_video(const fs::path& video, std::size_t limit) {
+  // libavformat logs its own view of a bad file ("moov atom not found") on stderr; the message
+  // below says what the user needs in one line. A user's own setting wins.
+  ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);  // AV_LOG_QUIET
   cv::VideoCapture capture;
   try {
     capture.open(video.string());
@@ -157,6 +162,7 @@ FrameSequence read_video(const fs::path& video, std::size_t limit) {
 }  // namespace
 
 cv::Mat read_image(const fs::path& path, const std::string& what) {
+  retarget::check_input_file(path, what);
   std::error_code error;
   if (!fs::is_regular_file(path, error)) throw InputError(path.string() + ": no such file (expected " + what + ")");
   cv::Mat image;
@@ -193,6 +199,7 @@ FrameSequence read_frames(const fs::path& input, std::size_t limit) {
   if (error || !fs::exists(status)) throw InputError(input.string() + ": no such folder or video");
   if (fs::is_directory(status)) return read_folder(input, limit);
   if (!fs::is_regular_file(status)) throw InputError(input.string() + ": expected a folder of frames or a video file");
+  retarget::check_input_file(input, "a video");
   return read_video(input, limit);
 }
 

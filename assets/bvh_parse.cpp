@@ -13,6 +13,7 @@
 
 #include "assets/bvh.h"
 #include "retarget/input_error.h"
+#include "retarget/physical_limits.h"
 #include "retarget/text_file.h"
 
 namespace crowd::assets {
@@ -69,12 +70,14 @@ std::optional<BvhChannel> channel_named(std::string_view name) {
 }
 
 // std::from_chars, plus the leading '+' that strtod-based writers may emit; nullopt unless the
-// whole text is one finite float.
+// whole text is one finite float of magnitude at most kMaxMagnitude, the range of every input
+// (retarget/physical_limits.h): offsets in any mocap unit and angles in degrees are far inside it.
 std::optional<float> finite_float(std::string_view text) {
   if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
   float value = 0.0f;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+  if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value) ||
+      std::abs(value) > retarget::kMaxMagnitude)
     return std::nullopt;
   return value;
 }
@@ -167,7 +170,7 @@ class BvhReader {
   float read_offset_value(const std::string& owner) {
     const Token token = next();
     const auto value = finite_float(token.text);
-    if (!value) fail(token.line, "OFFSET of " + owner + ": expected a finite number, got " + shown_token(token));
+    if (!value) fail(token.line, "OFFSET of " + owner + ": expected a finite number of magnitude at most 1e6, got " + shown_token(token));
     return *value;
   }
 
@@ -195,12 +198,17 @@ class BvhReader {
       owner = "the End Site of \"" + parent_name + "\"";
       add_name(joint.name, keyword.line, owner + ", named");
     } else {
-      std::string_view name = trimmed(rest_of_line());
+      const std::string_view line = trimmed(rest_of_line());
+      std::string_view name = line;
       if (name.ends_with('{')) {
         name = trimmed(name.substr(0, name.size() - 1));
         brace_read = true;
       }
       if (name.empty()) fail(keyword.line, "expected a joint name after " + std::string(keyword.text) + ", got none");
+      // Written back, a name's own final '{' would open the block.
+      if (name.ends_with('{'))
+        fail(keyword.line, "expected a joint name and at most one '{' after " + std::string(keyword.text) + ", got " +
+                               shown(line));
       joint.name = std::string(name);
       owner = "\"" + joint.name + "\"";
       add_name(joint.name, keyword.line, "the joint");
@@ -313,7 +321,7 @@ class BvhReader {
         const auto value = finite_float(cells[c]);
         if (!value)
           fail(line, "frame " + std::to_string(frame) + ", value " + std::to_string(c + 1) +
-                         ": expected a finite number, got " + shown(cells[c]));
+                         ": expected a finite number of magnitude at most 1e6, got " + shown(cells[c]));
         motion_.values.push_back(*value);
       }
     }

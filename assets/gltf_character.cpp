@@ -10,6 +10,7 @@
 #include "assets/gltf_skin.h"
 #include "assets/gltf_texture.h"
 #include "retarget/input_error.h"
+#include "retarget/text_file.h"
 
 namespace crowd::assets {
 namespace {
@@ -18,6 +19,7 @@ using retarget::InputError;
 
 // A .glb starts with the magic "glTF"; anything else is tried as JSON (.gltf), whatever the name.
 bool is_binary_gltf(const std::filesystem::path& path, const std::string& source) {
+  retarget::check_input_file(path, "glTF file");  // a FIFO or device would hang or never end
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(source + ": cannot open the file");
   char magic[4] = {};

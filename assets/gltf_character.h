@@ -18,11 +18,12 @@
 //
 // Joints: the skin's, in an order where parents precede children (the skin's own order when it
 // already is one), named by their node names; a node without a name, or with the name of a joint
-// before it, is called "node<index>" (CesiumMan's are). A joint whose parent node is not a joint
-// of the skin hangs off the nearest ancestor that is; one with no such ancestor (a second root)
-// hangs off the first joint, which is the root. Joint radii for the capsule levels of detail are
-// a tenth of the longest bone meeting at the joint (the root's offset from the origin is not a
-// bone), at least 1 cm. The skeleton has no chains: a scene names the chains it drives
+// before it, is called "node<index>" (CesiumMan's are), or "node<index>_2" (_3, ...) when a joint
+// before it has that name already. A joint whose parent node is not a joint of the skin hangs off
+// the nearest ancestor that is; one with no such ancestor (a second root) hangs off the first
+// joint, which is the root. Joint radii for the capsule levels of detail are a tenth of the
+// longest bone meeting at the joint (the root's offset from the origin is not a bone), at least
+// 1 cm. The skeleton has no chains: a scene names the chains it drives
 // (scenes/README.md).
 //
 // The mesh: every primitive of the mesh nodes bound to the first skinned mesh node's skin (mode

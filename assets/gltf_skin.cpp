@@ -112,11 +112,13 @@ GltfSkin read_gltf_skin(const tinygltf::Model& model, int skin_index, const Node
     const int node = skin.joints[static_cast<std::size_t>(k)];
     retarget::Joint joint;
     joint.name = joint_name(model, node);
-    // Names must tell joints apart (a scene's chains name them); a repeated name gives way to the node's.
+    // Names must tell joints apart (a scene's chains name them); a repeated name gives way to the
+    // node's, and that, when a joint before already has it as its own name, to the node's with a number.
     if (!names.insert(joint.name).second) {
-      joint.name = "node";
-      joint.name.append(std::to_string(node));
-      names.insert(joint.name);
+      std::string by_node = "node";
+      by_node.append(std::to_string(node));
+      joint.name = by_node;
+      for (int n = 2; !names.insert(joint.name).second; ++n) joint.name = by_node + "_" + std::to_string(n);
     }
     const int parent = parents[static_cast<std::size_t>(k)];
     // A second joint without an ancestor in the skin hangs off the first, so the skeleton has one root.

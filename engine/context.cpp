@@ -98,13 +98,14 @@ ContextOptions options_from_environment(ContextOptions options) {
     if (text == "1" || text == "true" || text == "on") {
       options.validation = true;
     } else if (text != "0" && text != "false" && text != "off") {
-      std::string shown;
-      for (const char c : text.substr(0, 32)) shown += (c >= 0x20 && c < 0x7f) ? c : '?';  // nothing raw reaches the terminal
-      throw retarget::InputError("CROWD_VALIDATE=" + shown + ": expected 0, 1, false, true, off or on");
+      // The command line prints messages with control characters escaped (tools/error_text.h).
+      throw retarget::InputError("CROWD_VALIDATE=" + text.substr(0, 32) + ": expected 0, 1, false, true, off or on");
     }
   }
-  if (const char* value = std::getenv("CROWD_DEVICE"); value && *value && options.device_filter.empty())
+  if (const char* value = std::getenv("CROWD_DEVICE"); value && *value && options.device_filter.empty()) {
     options.device_filter = value;
+    options.device_filter_origin = "CROWD_DEVICE";
+  }
   return options;
 }
 
@@ -217,9 +218,15 @@ void Context::pick_physical_device(const ContextOptions& options) {
       queue_family_ = family;
     }
   }
-  if (!physical_device_)
-    throw NoDeviceError("no usable Vulkan 1.3 device (" + std::to_string(count) + " found" + rejected + "): " +
+  if (!physical_device_) {
+    // A filter the user gave is what they will want to check first: name it as they wrote it.
+    const std::string where = options.device_filter.empty() ? ""
+                              : options.device_filter_origin == "CROWD_DEVICE"
+                                  ? "CROWD_DEVICE=" + options.device_filter + ": "
+                                  : options.device_filter_origin + " " + options.device_filter + ": ";
+    throw NoDeviceError(where + "no usable Vulkan 1.3 device (" + std::to_string(count) + " found" + rejected + "): " +
                         kNoDeviceHint);
+  }
 
   VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
   VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};

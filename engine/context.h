@@ -22,6 +22,7 @@ struct ContextOptions {
   bool validation = false;                  // Khronos validation layer (+ sync validation)
   bool synchronization_validation = true;   // only with validation
   std::string device_filter;                // substring of the device name; empty: best device
+  std::string device_filter_origin = "--device";  // where the filter came from, for messages
   std::string application_name = "VectorCrowd";
   // Where validation messages are counted. Pass one in to read it after the Context is gone:
   // messages about leaked objects arrive while the device is destroyed. Default: a new log.

@@ -505,6 +505,9 @@ FrameResult CrowdRenderer::slot_result(std::uint32_t slot) {
     drives += partials[g].values.w;
     dropped += partials[g].counts.x;
     missed += partials[g].counts.y;
+    result.non_finite_characters += static_cast<std::uint64_t>(partials[g].counts.z);
+    const auto first = static_cast<std::int64_t>(partials[g].counts.w);
+    if (first >= 0 && (result.first_non_finite < 0 || first < result.first_non_finite)) result.first_non_finite = first;
   }
   result.drives = static_cast<std::uint64_t>(drives);
   result.missed = static_cast<std::uint64_t>(missed);

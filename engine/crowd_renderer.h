@@ -61,6 +61,10 @@ struct FrameResult {
   double dropped_fraction = 0.0;        // of targets dropped for the last reachable one (reach "drop")
   std::uint64_t missed = 0;             // chains whose effector ended farther than the scene's
                                         // tolerance from its target
+  // Characters whose joints, targets or errors came out NaN or infinite, and the first of them
+  // (-1: none). Bounded inputs never produce one; a frame that does is not to be trusted.
+  std::uint64_t non_finite_characters = 0;
+  std::int64_t first_non_finite = -1;
 };
 
 class CrowdRenderer {

@@ -95,7 +95,7 @@ std::size_t pick_kind(const std::vector<KindSpec>& kinds, float u) {
 
 }  // namespace
 
-std::vector<Character> generate_crowd(const CharactersSpec& spec, std::uint64_t seed, const MotionSpec& motion) {
+std::vector<Character> generate_crowd_in(const CharactersSpec& spec, std::uint64_t seed, const MotionSpec& motion) {
   if (spec.count <= 0) return {};
   const auto count = static_cast<std::size_t>(spec.count);
   const LayoutSpec& layout = spec.layout;
@@ -176,6 +176,16 @@ Proportions character_proportions(const CharactersSpec& spec, const Character& c
         for (std::size_t i = 1; i < chain->joints.size(); ++i)
           proportions.bone_scale[static_cast<std::size_t>(chain->joints[i])] *= character.limb_scale[g];
   return proportions;
+}
+
+std::vector<Character> generate_crowd(const CharactersSpec& spec, std::uint64_t seed, const MotionSpec& motion) {
+  try {
+    return generate_crowd_in(spec, seed, motion);
+  } catch (const InputError& error) {
+    // What the layout or a character's proportions refuse is the scene's to fix: name it.
+    if (spec.source.empty()) throw;
+    throw InputError(spec.source + ": " + error.what());
+  }
 }
 
 }  // namespace crowd::retarget

@@ -9,6 +9,7 @@
 
 #include "retarget/float_text.h"
 #include "retarget/input_error.h"
+#include "retarget/physical_limits.h"
 #include "retarget/text_file.h"
 
 namespace crowd::retarget {
@@ -105,6 +106,9 @@ class CsvReader {
     const std::string_view value = trimmed(comment.substr(colon + 1));
     if (key == "model") {
       if (model_line) fail(line.number, "model: given twice (first on line " + std::to_string(model_line) + ")");
+      // Lines end at LF only, so a lone CR stays in the line; in a name it would not write back.
+      if (value.find('\r') != std::string_view::npos)
+        fail(line.number, "model: expected SKELETON:CHAIN on one line, got a carriage return inside it");
       const std::size_t split = value.find(':');
       if (split == std::string_view::npos || split == 0 || split + 1 == value.size())
         fail(line.number, "model: expected SKELETON:CHAIN (e.g. \"arm2:arm\"), got " + shown(value));
@@ -131,6 +135,9 @@ class CsvReader {
     if (error == std::errc::result_out_of_range) fail(line.number, what + " (outside float range)");
     if (digits.empty() || error != std::errc() || end != digits.data() + digits.size() || !std::isfinite(value))
       fail(line.number, what);
+    if (std::abs(value) > kMaxMagnitude)
+      fail(line.number, std::string(column) + ": expected a number of magnitude at most " + float_text(kMaxMagnitude) +
+                            ", got " + shown(cell));
     return value;
   }
 

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "retarget/input_error.h"
+#include "retarget/physical_limits.h"
 
 namespace crowd::retarget {
 namespace {
@@ -459,8 +460,8 @@ bool JsonField::as_bool() const {
 float JsonField::as_float() const {
   if (!value_->is_number()) fail("expected a number, got " + shown());
   const double value = value_->get<double>();
-  if (!std::isfinite(value) || std::abs(value) > double(std::numeric_limits<float>::max()))
-    fail("expected a finite number within float range, got " + shown());
+  if (!std::isfinite(value) || std::abs(value) > double(kMaxMagnitude))
+    fail("expected a finite number of magnitude at most " + format_number(kMaxMagnitude) + ", got " + shown());
   return static_cast<float>(value);
 }
 

@@ -1,5 +1,6 @@
 #include "retarget/scene.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -136,9 +137,14 @@ Scene parse_scene(std::string_view json_text, const fs::path& source) {
   Scene scene;
   const auto name = root.member("name");
   scene.name = name ? name->as_string() : source.stem().string();
+  // The name is printed in summaries and stats: a control character would reach the terminal.
+  if (name && std::any_of(scene.name.begin(), scene.name.end(),
+                          [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+    name->fail("expected a name without control characters, got " + name->shown());
   if (const auto seed = root.member("seed")) scene.seed = seed->as_unsigned();
   const JsonField characters = root.required("characters");
   scene.characters = scene_detail::read_characters(characters, source);
+  scene.characters.source = source.string();
   if (const auto motion = root.member("motion")) {
     scene.motion = scene_detail::read_motion(*motion, source);
     // Every kind needs a chain for the curve to drive.

@@ -94,6 +94,7 @@ struct CharactersSpec {
   float facing_jitter = 0.0f; // ± random heading added per character (rad)
   std::vector<glm::vec3> palette; // linear RGB tints, picked per character at random; empty:
                                   // the default palette (retarget/crowd.h)
+  std::string source;  // the scene file, named by what generate_crowd refuses; empty: built in
 };
 
 // The motion: ONE stored curve driving every character (scenes/README.md, "motion").

@@ -1,6 +1,7 @@
 // The "characters" section of a scene: the mix of kinds, proportions, layout or explicit list,
 // headings and tints (format: scenes/README.md), plus the helpers every section shares.
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <set>
 #include <memory>
@@ -8,7 +9,9 @@
 #include <sstream>
 #include <system_error>
 
+#include "retarget/float_text.h"
 #include "retarget/input_error.h"
+#include "retarget/physical_limits.h"
 #include "retarget/kind_asset.h"
 #include "retarget/scene_sections.h"
 #include "retarget/text_file.h"
@@ -46,7 +49,7 @@ std::shared_ptr<const KindAsset> resolve_asset(const JsonField& field, std::stri
   }
   std::error_code error;
   for (const fs::path& path : tried)
-    if (fs::is_regular_file(path, error)) {
+    if (fs::exists(path, error)) {  // a FIFO or device is refused by the reader, not skipped
       try {
         return load_kind_asset(std::string(scheme), path, options);
       } catch (const InputError& e) {
@@ -125,6 +128,14 @@ void read_kind(const JsonField& field, const fs::path& scene_path, std::vector<K
       options.facing_deg = facing->as_float_in(-360.0f, 360.0f);
     kind.asset = resolve_asset(skeleton_field, scheme, scene_path, options);
     Skeleton skeleton = kind.asset->skeleton;
+    // Other tools' files are read in their own units: in metres, the bones must still lie in the
+    // range every input does (a typo in "units" or in the file would make the solve overflow).
+    for (const auto& joint : skeleton.joints)
+      for (int axis = 0; axis < 3; ++axis)
+        if (!(std::abs(joint.rest_offset[axis]) <= kMaxMagnitude))
+          skeleton_field.fail("joint \"" + joint.name + "\" is offset " + float_text(joint.rest_offset[axis]) +
+                              " m from its parent, beyond the " + float_text(kMaxMagnitude) +
+                              " m an input may (check \"units\")");
     read_chains_and_limits(field, skeleton);
     skeletons.push_back(std::move(skeleton));
   } else {
@@ -223,7 +234,7 @@ std::vector<LimbGroup> read_limbs(const JsonField& field, const std::vector<Kind
       group.chains.push_back(name);
     }
     if (group.chains.empty()) entry.required("chains").fail("expected at least one chain name");
-    group.scale = read_distribution(entry.required("scale"), 0.0f, kMaxScale, true);
+    group.scale = read_distribution(entry.required("scale"), kMinScale, kMaxScale, true);
     groups.push_back(std::move(group));
   }
   return groups;
@@ -251,7 +262,7 @@ std::vector<CharacterEntry> read_list(const JsonField& field, const std::vector<
     if (const auto kind = item.member("kind")) entry.kind = read_kind_reference(*kind, kinds);
     entry.position = item.required("position").as_vec3();
     if (const auto facing = item.member("facing_deg")) entry.yaw = facing->as_float_in(-360.0f, 360.0f) * kRadiansPerDegree;
-    if (const auto scale = item.member("scale")) entry.scale = scale->as_float_in(0.0f, kMaxScale);
+    if (const auto scale = item.member("scale")) entry.scale = scale->as_float_in(kMinScale, kMaxScale);
     if (!(entry.scale > 0.0f)) item.required("scale").fail("expected a factor > 0");
     if (const auto tint = item.member("tint")) entry.tint = tint->as_color();
     if (const auto phase = item.member("phase_s")) entry.phase = phase->as_float();
@@ -264,8 +275,9 @@ std::vector<CharacterEntry> read_list(const JsonField& field, const std::vector<
         if (!kind.skeleton.find_chain(chain))
           factor.fail("skeleton \"" + kind.skeleton.name + "\" has no chain \"" + chain + "\"");
         // A chain named here gets a group of its own unless a group already holds it.
-        auto group = std::find_if(limbs.begin(), limbs.end(), [&](const LimbGroup& g) {
-          return std::find(g.chains.begin(), g.chains.end(), chain) != g.chains.end();
+        // Captured by name: clang before 16 cannot capture a structured binding (tools/fuzz.sh builds with clang).
+        auto group = std::find_if(limbs.begin(), limbs.end(), [&name = chain](const LimbGroup& g) {
+          return std::find(g.chains.begin(), g.chains.end(), name) != g.chains.end();
         });
         if (group == limbs.end()) {
           if (limbs.size() >= static_cast<std::size_t>(kMaxLimbGroups))
@@ -275,7 +287,7 @@ std::vector<CharacterEntry> read_list(const JsonField& field, const std::vector<
         }
         const auto index = static_cast<std::size_t>(group - limbs.begin());
         if (entry.limb_scale.size() <= index) entry.limb_scale.resize(index + 1, 1.0f);
-        entry.limb_scale[index] = factor.as_float_in(0.0f, kMaxScale);
+        entry.limb_scale[index] = factor.as_float_in(kMinScale, kMaxScale);
         if (!(entry.limb_scale[index] > 0.0f)) factor.fail("expected a factor > 0");
       }
     }
@@ -352,7 +364,10 @@ Distribution read_distribution(const JsonField& field, float lowest, float highe
     // The clamps default to three standard deviations, kept inside the allowed range.
     d.min = field.member("min") ? in_range(*field.member("min")) : std::max(lowest, d.mean - 3.0f * d.stddev);
     d.max = field.member("max") ? in_range(*field.member("max")) : std::min(highest, d.mean + 3.0f * d.stddev);
-    if (positive && !(d.min > 0.0f)) field.fail("the normal's lower clamp must be > 0: give \"min\"");
+    // A positive quantity's clamp defaults to mean - 3 stddev only while that is allowed: below it
+    // the tail would pile up at the smallest value, which the user should choose.
+    if (positive && !field.member("min") && !(d.mean - 3.0f * d.stddev >= lowest && d.min > 0.0f))
+      field.fail("the normal's lower clamp (mean - 3 stddev) is below " + number_text(lowest) + ": give \"min\"");
   }
   if (d.min > d.max) field.fail("expected min <= max, got min " + number_text(d.min) + " and max " + number_text(d.max));
   return d;
@@ -391,7 +406,7 @@ CharactersSpec read_characters(const JsonField& field, const fs::path& scene_pat
     characters.count = static_cast<int>(field.required("count").as_integer(1, kMaxCharacters, "a positive integer"));
   }
   if (const auto layout = field.member("layout")) characters.layout = read_layout(*layout);
-  if (const auto scale = field.member("scale")) characters.scale = read_distribution(*scale, 0.0f, kMaxScale, true);
+  if (const auto scale = field.member("scale")) characters.scale = read_distribution(*scale, kMinScale, kMaxScale, true);
   if (const auto facing = field.member("facing_deg"))
     characters.facing = facing->as_float_in(-360.0f, 360.0f) * kRadiansPerDegree;
   if (const auto jitter = field.member("facing_jitter_deg"))

@@ -7,6 +7,7 @@
 #include "retarget/curve_csv.h"
 #include "retarget/grid_mapping.h"
 #include "retarget/input_error.h"
+#include "retarget/physical_limits.h"
 #include "retarget/scene_sections.h"
 
 namespace crowd::retarget::scene_detail {
@@ -106,7 +107,7 @@ MotionSpec read_motion(const JsonField& field, const fs::path& scene_path) {
   if (const auto solver = field.member("solver")) motion.solver = read_solver(*solver);
   if (const auto iterations = field.member("iterations"))
     motion.iterations = static_cast<int>(iterations->as_integer(0, 1024, "an iteration count in [0, 1024]"));
-  if (const auto tolerance = field.member("tolerance")) motion.tolerance = tolerance->as_positive_float();
+  if (const auto tolerance = field.member("tolerance")) motion.tolerance = tolerance->as_float_in(kMinTolerance, kMaxMagnitude);
   if (const auto phase = field.member("phase_s")) motion.phase = read_distribution(*phase, -1e6f, 1e6f, false);
   if (const auto speed = field.member("speed")) motion.speed = read_distribution(*speed, 0.0f, 100.0f, true);
   return motion;

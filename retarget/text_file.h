@@ -12,4 +12,10 @@ namespace crowd::retarget {
 // would hang or exhaust memory.
 std::string read_text_file(const std::filesystem::path& path, const std::string& what);
 
+// The checks read_text_file makes before it opens a file, for readers that open it themselves
+// (images, videos, glTF): InputError "PATH: cannot read WHAT: ..." for a path that is not a
+// regular file, or that is larger than an input may be; nothing for a regular file or a missing
+// one (whose reader says it is missing). Records the path as an input (retarget/input_files.h).
+void check_input_file(const std::filesystem::path& path, const std::string& what);
+
 }  // namespace crowd::retarget

@@ -75,6 +75,9 @@ JointLimitGpu joint_limit(uint joint) {
   return limit;
 }
 
+// Below the largest float: a value at or past it is infinite, or became so on the way.
+const float kFiniteBound = 3.0e38;
+
 void main() {
   uint c = gl_GlobalInvocationID.x;
   bool in_crowd = c < frame.counts.x;
@@ -83,6 +86,9 @@ void main() {
   uint stage_limit = frame.counts.z;
   vec4 my_stats = vec4(0.0);
   vec4 my_counts = vec4(0.0);
+  // A joint, target or error that is not finite: counted, and the run that sees one fails naming
+  // the character. abs(NaN) < x is false, so one comparison catches NaN and infinity alike.
+  bool broken = false;
 
   // Set by the posing phase, read by the capsule phase (after the subgroup's counters).
   CharacterGpu character;
@@ -183,6 +189,7 @@ void main() {
       result.iterations = ik.iterations;
       result.flags = mapping_case | (dropped ? CROWD_DRIVE_DROPPED : 0u);
       drive_results.results[character.first_drive + d] = result;
+      broken = broken || !(abs(ik.error) < kFiniteBound) || !all(lessThan(abs(result.target_world), vec3(kFiniteBound)));
       my_stats += vec4(ik.error, 0.0, clamped ? 1.0 : 0.0, 1.0);
       my_stats.y = max(my_stats.y, ik.error);
       my_counts += vec4(dropped ? 1.0 : 0.0, ik.error > motion.ik.x ? 1.0 : 0.0, 0.0, 0.0);
@@ -207,8 +214,11 @@ void main() {
             current.w);
       if ((flags & kTurned) == 0u) joint_rotations.values[base + j] = parent_rotation;
     }
-    for (uint j = 0u; j < joint_count; ++j)
-      joints_world.values[base + j] = vec4(character.position + rotate_y(joints_world.values[base + j].xyz, cy, sy), 1.0);
+    for (uint j = 0u; j < joint_count; ++j) {
+      vec3 world = character.position + rotate_y(joints_world.values[base + j].xyz, cy, sy);
+      joints_world.values[base + j] = vec4(world, 1.0);
+      broken = broken || !all(lessThan(abs(world), vec3(kFiniteBound)));
+    }
 
     // 4. Culling, level of detail, capsules.
     vec3 center = character.position + rotate_y(character.bounds_center, cy, sy);
@@ -299,9 +309,11 @@ void main() {
   vec4 sums = subgroupAdd(my_stats);
   float largest = subgroupMax(my_stats.y);
   vec4 counts = subgroupAdd(my_counts);
+  float broken_count = subgroupAdd(broken ? 1.0 : 0.0);
+  uint first_broken = subgroupMin(broken ? c : 0xffffffffu);
   if (subgroupElect()) {
     uint partial = gl_WorkGroupID.x * gl_NumSubgroups + gl_SubgroupID;
     stats[partial].values = vec4(sums.x, largest, sums.z, sums.w);
-    stats[partial].counts = counts;
+    stats[partial].counts = vec4(counts.xy, broken_count, first_broken == 0xffffffffu ? -1.0 : float(first_broken));
   }
 }

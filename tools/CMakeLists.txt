@@ -18,6 +18,7 @@ add_library(crowd_cli STATIC
   render_command.cpp
   frame_range.cpp
   frame_statistics.cpp
+  error_text.cpp
   interruption.cpp
   output_folder.cpp
   output_paths.cpp

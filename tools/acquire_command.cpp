@@ -248,7 +248,7 @@ int run_acquire(const AcquireCli& cli) {
   const acquire::PreviewSink sink = preview ? acquire::PreviewSink([&](int number, std::span<const unsigned char> png) {
     char name[32];
     std::snprintf(name, sizeof(name), "track_%05d.png", number);
-    engine::write_file_atomically(preview->staged(name), png);
+    preview->write_staged([&] { engine::write_file_atomically(preview->staged(name), png); });
     preview_names.insert(name);
   })
                                             : acquire::PreviewSink();

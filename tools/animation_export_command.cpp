@@ -11,6 +11,7 @@
 #include "engine/atomic_file.h"
 #include "retarget/crowd_motion.h"
 #include "retarget/input_error.h"
+#include "tools/output_paths.h"
 
 namespace crowd::tools {
 namespace {
@@ -63,6 +64,8 @@ void check_gltf_path(const fs::path& path) {
   const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   if (!fs::is_directory(folder, error))
     throw retarget::InputError(where + ": expected an existing folder to write into, got no folder " + folder.string());
+  check_replaceable_output(path.string(), "--export-gltf");
+  check_not_an_input(path.string(), "--export-gltf");
 }
 
 }  // namespace
@@ -121,6 +124,8 @@ AnimationExport::AnimationExport(const AnimationExportOptions& options, const re
     if (options.bvh_folder.empty()) break;
     const auto& skeleton = scene.characters.kinds[static_cast<std::size_t>(track.kind)].skeleton;
     const std::string name = track.name + ".bvh";
+    // Before any frame renders, not at the final move: a link or device there is refused now.
+    check_replaceable_output(((bvh_ ? bvh_path_ : render_output.path()) / name).string(), "--export-bvh");
     const std::string text = assets::write_bvh(assets::character_bvh(skeleton, track, clip));
     engine::write_file_atomically(bvh_ ? bvh_->staged(name) : render_output.staged(name), text);
     ++bvh_files_;

@@ -332,8 +332,10 @@ int run_bench(const BenchOptions& options) {
          "GPU times from timestamp queries; per-pass compute times are differences of the medians of the compute pass "
          "stopped after each pass; CPU reference timed on cpu_reference_sample characters and scaled to the crowd"},
         {"points", results}};
-    engine::write_file_atomically(output.staged("results.json"), document.dump(2) + "\n");
-    engine::write_file_atomically(output.staged("results.csv"), csv_of(points));
+    output.write_staged([&] {
+      engine::write_file_atomically(output.staged("results.json"), document.dump(2) + "\n");
+      engine::write_file_atomically(output.staged("results.csv"), csv_of(points));
+    });
     output.commit();
     std::printf("\nwrote %s/results.json and results.csv (plots: tools/plot_bench.py %s)\n",
                 output.path().string().c_str(), output.path().string().c_str());

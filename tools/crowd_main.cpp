@@ -1,5 +1,7 @@
 // `crowd`: the VectorCrowd command line. Exit status: 0 success, 2 bad input (a file, an
-// argument, no usable Vulkan device), 1 internal failure (including validation messages).
+// argument, an output path, no usable Vulkan device), 1 the run failed for another reason (a full
+// disk, ffmpeg failing, a driver error, validation messages, our bug), 130/143 interrupted.
+// Every failure prints one line: "crowd: WHERE: what was expected, got what".
 #include <malloc.h>
 
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include "engine/vulkan_error.h"
 #include "retarget/input_error.h"
 #include "tools/commands.h"
+#include "tools/error_text.h"
 #include "tools/exit_codes.h"
 #include "tools/interruption.h"
 #include "tools/version.h"
@@ -41,11 +44,17 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+  } catch (const CLI::Success& done) {
+    return app.exit(done);  // --help, --version
   } catch (const CLI::ParseError& error) {
-    const int status = app.exit(error);  // prints help/version (status 0) or the parse error
-    return status == 0 ? kExitSuccess : kExitBadInput;
+    std::fprintf(stderr, "%s\n", parse_error_line(app, error).c_str());
+    return kExitBadInput;
   }
 
+  const auto fail = [](const char* kind, const std::exception& error, int status) {
+    std::fprintf(stderr, "crowd: %s%s\n", kind, printable(error.what()).c_str());
+    return status;
+  };
   try {
     for (const auto& command : commands)
       if (command.app->parsed()) return command.run();
@@ -55,16 +64,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "crowd: %s; stopped, and nothing this run began writing was left behind\n", error.what());
     return 128 + error.signal();
   } catch (const crowd::retarget::InputError& error) {
-    std::fprintf(stderr, "crowd: %s\n", error.what());
-    return kExitBadInput;
+    return fail("", error, kExitBadInput);
   } catch (const crowd::engine::OutputError& error) {
-    std::fprintf(stderr, "crowd: %s\n", error.what());
-    return kExitBadInput;
+    return fail("", error, kExitBadInput);
   } catch (const crowd::engine::NoDeviceError& error) {
-    std::fprintf(stderr, "crowd: %s\n", error.what());
-    return kExitBadInput;
+    return fail("", error, kExitBadInput);
+  } catch (const crowd::engine::EnvironmentError& error) {
+    return fail("", error, kExitEnvironment);
+  } catch (const std::bad_alloc& error) {
+    return fail("out of memory: ", error, kExitEnvironment);
   } catch (const std::exception& error) {
-    std::fprintf(stderr, "crowd: internal error: %s\n", error.what());
-    return kExitInternal;
+    return fail("internal error: ", error, kExitInternal);
   }
 }

@@ -10,7 +10,9 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <glm/common.hpp>
@@ -18,8 +20,9 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/atomic_file.h"
-#include "retarget/dominant_point_metrics.h"
 #include "retarget/curve_csv.h"
+#include "retarget/dominant_point_metrics.h"
+#include "retarget/float_text.h"
 #include "retarget/input_error.h"
 #include "retarget/text_file.h"
 #include "retarget/vector_curve_builder.h"
@@ -83,6 +86,27 @@ float curve_diagonal(const retarget::RawCurve& curve) {
   return glm::length(hi - lo);
 }
 
+// The method names its parameters as the library does ("k", "threshold", "distance", "dominant[1]");
+// here they are options, and the message says the option the user typed.
+retarget::InputError as_option_error(const retarget::InputError& error) {
+  static const std::pair<std::string_view, std::string_view> kOptions[] = {
+      {"k", "--k"}, {"threshold", "--threshold"}, {"distance", "--D"}, {"dominant", "--dominant"}};
+  const std::string_view message = error.what();
+  for (const auto& [field, option] : kOptions)
+    if (message.starts_with(field) && message.size() > field.size() &&
+        (message[field.size()] == ':' || message[field.size()] == '['))
+      return retarget::InputError(std::string(option) + std::string(message.substr(field.size())));
+  return error;
+}
+
+retarget::BuiltVectorCurve build_curve(const retarget::RawCurve& raw, const retarget::VectorCurveOptions& options) {
+  try {
+    return retarget::build_vector_curve(raw, options);
+  } catch (const retarget::InputError& error) {
+    throw as_option_error(error);
+  }
+}
+
 retarget::VectorCurveOptions vector_curve_options(const VectorizeCli& cli, const retarget::RawCurve& raw) {
   retarget::VectorCurveOptions options;
   auto& v = options.vectorize;
@@ -95,8 +119,13 @@ retarget::VectorCurveOptions vector_curve_options(const VectorizeCli& cli, const
   // 2% of the diagonal: about one sample step of a digital contour like Teh and Chin's, so the
   // fit ignores pixel noise and keeps every real turn.
   if (cli.distance && !(std::isfinite(*cli.distance) && *cli.distance > 0.0f))
-    throw retarget::InputError("--D " + std::to_string(*cli.distance) + ": expected a positive number of metres");
+    throw retarget::InputError("--D " + retarget::float_text(*cli.distance) + ": expected a positive number of metres");
+  if (!(std::isfinite(cli.threshold) && cli.threshold >= 0.0f))
+    throw retarget::InputError("--threshold " + retarget::float_text(cli.threshold) + ": expected a finite number >= 0");
   v.distance = cli.distance ? *cli.distance : 0.02f * curve_diagonal(raw);
+  if (!(v.distance > 0.0f))
+    throw retarget::InputError(cli.input.path + ": the samples never move (their bounding box is a point), so there "
+                               "is no curve to vectorize");
   if (cli.surface == "plane") {
     options.surface.force = retarget::SurfaceKind::Plane;
   } else if (cli.surface == "sphere") {
@@ -140,8 +169,9 @@ int run_vectorize(const VectorizeCli& cli) {
     check_not_input(cli.output, "-o", cli.input.path, "the curve it reads");
   }
   const auto raw = read_curve_input(cli.input);
+  if (!cli.output.empty()) check_not_an_input(cli.output, "-o");
   const auto options = vector_curve_options(cli, raw);
-  const auto built = retarget::build_vector_curve(raw, options);
+  const auto built = build_curve(raw, options);
   const auto& vertices = built.vectorization.vertices;
   const auto measure = retarget::parse_error_measure(cli.error_to, "--error-to");
   const auto metrics = retarget::dominant_point_metrics(raw.points, raw.closed, sorted_indices(vertices), measure);
@@ -213,7 +243,13 @@ struct MetricsCli {
 int run_metrics(const MetricsCli& cli) {
   const auto raw = read_curve_input(cli.input);
   const auto measure = retarget::parse_error_measure(cli.error_to, "--error-to");
-  const auto metrics = retarget::dominant_point_metrics(raw.points, raw.closed, parse_indices(cli.dominant), measure);
+  const auto metrics = [&] {
+    try {
+      return retarget::dominant_point_metrics(raw.points, raw.closed, parse_indices(cli.dominant), measure);
+    } catch (const retarget::InputError& error) {
+      throw as_option_error(error);
+    }
+  }();
   if (cli.json) {
     std::printf("%s\n", metrics_json(metrics, measure).dump().c_str());
   } else {
@@ -247,10 +283,12 @@ ReferenceCurve read_reference(const std::string& path) {
 }
 
 int run_plot(const PlotCli& cli) {
+  check_output_file(cli.output, "-o");
   const auto raw = read_curve_input(cli.vectorize.input);
-  const auto built = retarget::build_vector_curve(raw, vector_curve_options(cli.vectorize, raw));
+  const auto built = build_curve(raw, vector_curve_options(cli.vectorize, raw));
   const std::string name = std::filesystem::path(cli.vectorize.input.path).filename().string();
   const ReferenceCurve reference = cli.reference.empty() ? ReferenceCurve{} : read_reference(cli.reference);
+  check_not_an_input(cli.output, "-o");
   engine::write_file_atomically(cli.output, curve_figure(raw, built, name, reference));
   std::printf("wrote %s\n", cli.output.c_str());
   return kExitSuccess;
@@ -268,7 +306,7 @@ struct MapCli {
 retarget::VectorCurve stored_curve(const VectorizeCli& cli) {
   if (cli.input.path.ends_with(".json")) return retarget::load_vector_curve(cli.input.path);
   const auto raw = read_curve_input(cli.input);
-  return retarget::build_vector_curve(raw, vector_curve_options(cli, raw)).curve;
+  return build_curve(raw, vector_curve_options(cli, raw)).curve;
 }
 
 nlohmann::json map_json(const MapFigure& figure) {
@@ -300,7 +338,9 @@ nlohmann::json map_json(const MapFigure& figure) {
 }
 
 int run_map(const MapCli& cli) {
+  check_output_file(cli.output, "-o");
   const auto curve = stored_curve(cli.vectorize);
+  check_not_an_input(cli.output, "-o");
   const auto figure = map_figure(curve, cli.map, std::filesystem::path(cli.vectorize.input.path).filename().string());
   engine::write_file_atomically(cli.output, figure.svg);
   if (cli.json) {

@@ -4,6 +4,8 @@
 // atomically.
 #include "tools/curve_from_bvh.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -17,6 +19,7 @@
 #include "retarget/curve_csv.h"
 #include "retarget/float_text.h"
 #include "retarget/input_error.h"
+#include "retarget/physical_limits.h"
 #include "tools/exit_codes.h"
 #include "tools/frame_range.h"
 #include "tools/output_paths.h"
@@ -65,6 +68,14 @@ int run_from_bvh(const FromBvhCli& cli) {
     options.last_frame = range->last;
   }
   const retarget::RawCurve curve = assets::bvh_joint_curve(motion, options);
+  // The curve is read back by every command: in metres it must lie in the range inputs may.
+  float farthest = 0.0f;
+  for (const auto& p : curve.points) farthest = std::max({farthest, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  for (const float length : curve.model.bone_lengths) farthest = std::max(farthest, std::abs(length));
+  if (!(farthest <= retarget::kMaxMagnitude))
+    throw retarget::InputError((units ? "--units " + cli.units : cli.input) + ": the curve reaches " +
+                               float_text(farthest) + " m at " + float_text(options.metres_per_unit) +
+                               " m per unit, beyond the " + float_text(retarget::kMaxMagnitude) + " m an input may");
   const int first = options.first_frame;
   const int last = first + static_cast<int>(curve.points.size()) - 1;
   const std::string units_text = float_text(options.metres_per_unit) + " m per unit (" +

@@ -1,14 +1,19 @@
 #include "tools/curve_input.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "retarget/curve_csv.h"
+#include "retarget/float_text.h"
 #include "retarget/input_error.h"
-#include "tools/standard_model.h"
+#include "retarget/physical_limits.h"
 #include "retarget/skeleton.h"
+#include "tools/standard_model.h"
 
 namespace crowd::tools {
 
@@ -39,13 +44,25 @@ bool ends_meet(const retarget::RawCurve& curve) {
 retarget::RawCurve read_curve_input(const CurveInputOptions& options) {
   if (options.closed != "auto" && options.closed != "closed" && options.closed != "open")
     throw retarget::InputError("--closed " + options.closed + ": expected auto, closed or open");
-  if (!(options.units > 0.0f)) throw retarget::InputError("--units: expected a positive number of metres per unit");
+  if (!(options.units > 0.0f && options.units <= retarget::kMaxMagnitude))
+    throw retarget::InputError("--units " + retarget::float_text(options.units) +
+                               ": expected a positive number of metres per unit, at most " +
+                               retarget::float_text(retarget::kMaxMagnitude));
+  if (!(std::isfinite(options.rate) && options.rate > 0.0f && options.rate <= retarget::kMaxMagnitude))
+    throw retarget::InputError("--rate " + retarget::float_text(options.rate) + ": expected samples per second in (0, " +
+                               retarget::float_text(retarget::kMaxMagnitude) + "]");
   retarget::CurveCsvOptions csv;
   csv.sample_rate = options.rate;
   csv.closed = options.closed == "closed";
   retarget::RawCurve curve = retarget::load_curve_csv(options.path, csv);
   for (auto& p : curve.points) p *= options.units;
   for (float& length : curve.model.bone_lengths) length *= options.units;
+  // In metres, the samples must still lie in the range every input does (retarget/physical_limits.h).
+  for (const auto& p : curve.points)
+    if (!(glm::all(glm::lessThanEqual(glm::abs(p), glm::vec3(retarget::kMaxMagnitude)))))
+      throw retarget::InputError("--units " + retarget::float_text(options.units) + ": the samples of " + options.path +
+                                 " reach " + retarget::float_text(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)})) +
+                                 " m, more than the " + retarget::float_text(retarget::kMaxMagnitude) + " m an input may");
   if (options.closed == "auto") curve.closed = ends_meet(curve);
   // Closed contours are often written with their first sample repeated at the end; a closed
   // RawCurve does not repeat it (retarget/curve.h), or the seam would get a zero-length segment.

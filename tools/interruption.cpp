@@ -8,7 +8,15 @@ namespace {
 
 volatile std::sig_atomic_t received = 0;
 
-extern "C" void on_signal(int signal) { received = signal; }
+extern "C" void on_signal(int signal) {
+  if (received != 0) {
+    // The second one: the user means it. Die of the signal, as without a handler.
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+    return;
+  }
+  received = signal;
+}
 
 }  // namespace
 
@@ -23,6 +31,8 @@ void install_interruption_handlers() {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }
+
+bool interruption_requested() { return received != 0; }
 
 void throw_if_interrupted() {
   if (const int signal = received) throw Interrupted(signal);

@@ -1,5 +1,6 @@
 #include "tools/pose_dump.h"
 
+#include <cerrno>
 #include <system_error>
 
 #include <nlohmann/json.hpp>
@@ -51,8 +52,9 @@ PoseDump::PoseDump(std::filesystem::path path, const retarget::Scene& scene)
   } catch (const engine::OutputError& e) {
     throw engine::OutputError(std::string("--dump-poses ") + e.what());
   }
+  engine::remove_abandoned_temporaries(path_);
   out_.open(temporary_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw engine::OutputError("--dump-poses " + path_.string() + ": cannot create the file");
+  if (!out_) engine::throw_write_failure("--dump-poses " + path_.string() + ": cannot create the file", errno);
   if (csv_) out_ << "frame,character,kind,item,index,x,y,z,error,clamped,reach,case,qx,qy,qz,qw\n";
 }
 
@@ -143,12 +145,12 @@ void PoseDump::write_frame(int frame, std::span<const retarget::Character> chara
     }
     out_ << line;
   }
-  if (!out_) throw engine::OutputError("--dump-poses " + path_.string() + ": writing failed (disk full?)");
+  if (!out_) engine::throw_write_failure("--dump-poses " + path_.string() + ": writing failed", errno);
 }
 
 void PoseDump::commit() {
   out_.close();
-  if (!out_) throw engine::OutputError("--dump-poses " + path_.string() + ": writing failed (disk full?)");
+  if (!out_) engine::throw_write_failure("--dump-poses " + path_.string() + ": writing failed", errno);
   std::error_code error;
   engine::check_replaceable(path_);
   std::filesystem::rename(temporary_, path_, error);

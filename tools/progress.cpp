@@ -4,6 +4,8 @@
 
 #include <unistd.h>
 
+#include "tools/interruption.h"
+
 namespace crowd::tools {
 
 Progress::Progress(std::string label, int total)
@@ -11,6 +13,7 @@ Progress::Progress(std::string label, int total)
       start_(std::chrono::steady_clock::now()) {}
 
 void Progress::advance(int done) {
+  throw_if_interrupted();  // every step of long work is a point at which Ctrl-C stops it cleanly
   if (total_ <= 1) return;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = seconds > 0 ? done / seconds : 0.0;

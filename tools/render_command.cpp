@@ -15,6 +15,8 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <regex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -207,6 +209,56 @@ nlohmann::json stats_json(const retarget::Scene& scene, const engine::Context& c
           {"frames", frames}};
 }
 
+// A bare --video name is written into the output folder beside the frames; a path, where it says.
+bool video_in_folder(const std::string& video) {
+  const std::filesystem::path path = video;
+  return path.is_relative() && !path.has_parent_path();
+}
+
+// The names a render writes into its output folder (and owns there: see OutputFolder::commit).
+bool is_frame_file_name(const std::string& name) {
+  static const std::regex frame(R"(frame_\d+\.png)");
+  return std::regex_match(name, frame);
+}
+
+// Every output path, before the first frame: each may replace only a regular file, none is one of
+// the run's inputs, no two are one file, and none is a file the render itself writes into its
+// folder (a dump named frame_00000.png there would replace that frame, or be replaced by it).
+void check_render_outputs(const RenderOptions& options, const OutputFolder& output) {
+  namespace fs = std::filesystem;
+  std::vector<std::pair<std::string, std::string>> files;  // option, path as given
+  if (!options.dump_poses.empty()) files.emplace_back("--dump-poses", options.dump_poses);
+  if (!options.video.empty() && !video_in_folder(options.video)) files.emplace_back("--video", options.video);
+  if (!options.exports.gltf_file.empty()) files.emplace_back("--export-gltf", options.exports.gltf_file);
+  const auto canonical = [](const fs::path& p) {
+    std::error_code error;
+    const fs::path absolute = fs::absolute(p, error);
+    const fs::path resolved = fs::weakly_canonical(absolute, error);
+    return error ? absolute.lexically_normal() : resolved;
+  };
+  const fs::path folder = canonical(output.path());
+  std::vector<fs::path> seen;
+  for (const auto& [option, path] : files) {
+    check_output_file(path, option);
+    check_not_an_input(path, option);
+    const fs::path resolved = canonical(path);
+    const std::string name = resolved.filename().string();
+    if (resolved.parent_path() == folder &&
+        (is_frame_file_name(name) || name == "stats.json" || name.starts_with(".crowd-partial-")))
+      throw retarget::InputError(option + " " + path + ": is a file the render writes into its output folder " +
+                                 output.path().string() + "; name it otherwise or put it elsewhere");
+    for (std::size_t i = 0; i < seen.size(); ++i)
+      if (seen[i] == resolved)
+        throw retarget::InputError(option + " " + path + ": is also the " + files[i].first + " output");
+    seen.push_back(resolved);
+  }
+  if (!options.video.empty() && video_in_folder(options.video)) {
+    if (is_frame_file_name(options.video) || options.video == "stats.json")
+      throw retarget::InputError("--video " + options.video + ": is a file the render writes into its output folder");
+    check_replaceable_output((output.path() / options.video).string(), "--video");
+  }
+}
+
 void render_scene(const retarget::Scene& scene, const RenderOptions& options,
                   std::shared_ptr<engine::ValidationLog> log, std::chrono::steady_clock::time_point started) {
   // Everything that can be refused is refused before any work: a missing ffmpeg, no device, a
@@ -224,11 +276,9 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
   const VkExtent2D extent{static_cast<std::uint32_t>(scene.render.width), static_cast<std::uint32_t>(scene.render.height)};
   engine::CrowdRenderer renderer(*context, scene, characters, extent);
   OutputFolder output(options.output);
+  check_render_outputs(options, output);
   std::unique_ptr<PoseDump> dump;
-  if (!options.dump_poses.empty()) {
-    if (!options.scene.empty()) check_not_input(options.dump_poses, "--dump-poses", options.scene, "the scene");
-    dump = std::make_unique<PoseDump>(options.dump_poses, scene);
-  }
+  if (!options.dump_poses.empty()) dump = std::make_unique<PoseDump>(options.dump_poses, scene);
   std::unique_ptr<AnimationExport> exports;
   if (options.exports.any() || !options.exports.characters.empty())
     exports = std::make_unique<AnimationExport>(options.exports, scene, characters, output);
@@ -243,8 +293,15 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
     FrameRecord record;
     record.frame = frame;
     record.gpu = renderer.render_frame(frame);
+    if (record.gpu.non_finite_characters > 0)
+      throw std::runtime_error("frame " + std::to_string(frame) + ", character " +
+                               std::to_string(record.gpu.first_non_finite) + ": the GPU solve gave a non-finite joint "
+                               "position, target or error (" + std::to_string(record.gpu.non_finite_characters) +
+                               " characters in this frame); nothing was written");
     record.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
-    engine::write_png(output.staged(frame_file_name(frame)), extent.width, extent.height, renderer.target().pixels());
+    output.write_staged([&] {
+      engine::write_png(output.staged(frame_file_name(frame)), extent.width, extent.height, renderer.target().pixels());
+    });
     if (scene.motion.enabled) {
       const auto drive_results = renderer.read_drive_results();
       reach.add_frame(drive_results);
@@ -260,16 +317,16 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
   if (ffmpeg) {
     const std::filesystem::path video = options.video;
     std::fprintf(stderr, "encoding %s with ffmpeg\n", video.string().c_str());
-    encode_video(*ffmpeg, output.staged(""), scene.render.first_frame, scene.render.fps,
-                 video.is_relative() && !video.has_parent_path() ? output.staged(video.string()) : video);
+    encode_video(*ffmpeg, output.staged(""), scene.render.first_frame, frame_count, scene.render.fps,
+                 video_in_folder(options.video) ? output.staged(video.string()) : video, "--video " + options.video);
   }
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const Summary summary = summarize(records);
-  engine::write_file_atomically(output.staged("stats.json"),
-                                stats_json(scene, *context, renderer, records, summary, reach, seconds).dump(2) + "\n");
+  const std::string stats = stats_json(scene, *context, renderer, records, summary, reach, seconds).dump(2) + "\n";
+  output.write_staged([&] { engine::write_file_atomically(output.staged("stats.json"), stats); });
   throw_if_interrupted();  // the last moment at which nothing has been moved into place
-  output.commit();
+  output.commit(is_frame_file_name);
   if (dump) dump->commit();
   if (exports) exports->commit();
 

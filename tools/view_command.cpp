@@ -18,6 +18,7 @@
 #include "tools/commands.h"
 #include "tools/frame_range.h"
 #include "tools/gpu_session.h"
+#include "tools/interruption.h"
 
 namespace crowd::tools {
 namespace {
@@ -79,6 +80,7 @@ int run_view(const ViewCli& cli) {
   // With --frames a run is a fixed sequence (tests, captures); otherwise playback follows the clock.
   options.fixed_step = cli.frames.has_value();
   options.verbose = cli.verbose;
+  options.stop_requested = interruption_requested;
 
   auto log = std::make_shared<engine::ValidationLog>();
   engine::viewer::ViewerReport report;
@@ -103,6 +105,7 @@ int run_view(const ViewCli& cli) {
     engine::viewer::ViewerApp app(context, window, std::move(scene), options);
     report = app.run();
   }
+  throw_if_interrupted();  // Ctrl-C closed the window: say so and exit 130, not 0
   std::printf("viewer: %d frames, %u characters, %.1f ms per frame (%.1f fps), GPU compute %.2f ms, draw %.2f ms\n",
               report.frames_presented, report.characters, report.mean_frame_ms,
               report.mean_frame_ms > 0.0 ? 1000.0 / report.mean_frame_ms : 0.0, report.mean_compute_ms,

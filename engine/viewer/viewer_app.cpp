@@ -429,6 +429,7 @@ ViewerReport ViewerApp::run() {
   const bool scripted = !options_.script.empty();
   while (!window_.should_close()) {
     if (options_.frames && presented_ >= *options_.frames) break;
+    if (options_.stop_requested && options_.stop_requested()) break;
     // Edits made in the HUD last frame: applied here, when no command buffer is being recorded.
     if (pending_revectorize_) {
       pending_revectorize_ = false;

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -44,6 +45,8 @@ struct ViewerOptions {
   // 1 / fps of the scene, so a run is the same every time. On with --frames or --script.
   bool fixed_step = false;
   bool verbose = false;  // one line per rebuild and recording on stderr
+  // Asked once a frame; true ends the loop as closing the window does (Ctrl-C in the terminal).
+  std::function<bool()> stop_requested;
 };
 
 // Summary of a finished run, for `crowd view`'s last lines and for tests.

@@ -175,7 +175,8 @@ struct DriveResultGpu {
 // Per subgroup of crowd_pose.comp (work group × subgroups per group + subgroup), summed by the
 // host in index order: values x Σ effector error (m), y max error, z clamped drives, w drives;
 // counts x dropped drives, y missed drives (the effector ends farther than the tolerance from
-// its target), zw unused.
+// its target), z characters with a non-finite joint, target or error, w the lowest such
+// character's index (exact in a float below 2^24 characters), -1 when none.
 struct StatsPartial {
   CROWD_ALIGN16 vec4 values;
   CROWD_ALIGN16 vec4 counts;

@@ -122,7 +122,7 @@ TEST(BvhParse, MalformedFilesAreRejectedNamingFileAndLine) {
               StartsWith("bad.bvh:9: CHANNELS of \"mixamorig:Spine\": channel \"Xrotation\" given twice"));
   // Values: NaN, too few, too many, and a Frames count that the rows do not match.
   EXPECT_THAT(parse_error(edited("91.5\t90", "91.5\tnan")),
-              StartsWith("bad.bvh:38: frame 1, value 2: expected a finite number, got \"nan\""));
+              StartsWith("bad.bvh:38: frame 1, value 2: expected a finite number of magnitude at most 1e6, got \"nan\""));
   EXPECT_THAT(parse_error(edited("91.5\t90\t", "91.5\t")),
               StartsWith("bad.bvh:38: frame 1: expected 21 values (one per channel), got 20"));
   EXPECT_THAT(parse_error(edited("91.5\t90", "91.5\t1\t90")),
@@ -137,7 +137,7 @@ TEST(BvhParse, MalformedFilesAreRejectedNamingFileAndLine) {
               StartsWith("bad.bvh:36: Frame Time: expected a finite number of seconds > 0, got \"-1\""));
   // Hierarchy: an OFFSET that is not a number, a keyword out of place, a name used twice, two roots.
   EXPECT_THAT(parse_error(edited("OFFSET 0 10.5 -1.25", "OFFSET 0 inf -1.25")),
-              StartsWith("bad.bvh:8: OFFSET of \"mixamorig:Spine\": expected a finite number, got \"inf\""));
+              StartsWith("bad.bvh:8: OFFSET of \"mixamorig:Spine\": expected a finite number of magnitude at most 1e6, got \"inf\""));
   EXPECT_THAT(parse_error(edited("\t\tOFFSET 8 -5 0", "\t\tOFSET 8 -5 0")),
               StartsWith("bad.bvh:26: expected OFFSET in JOINT \"mixamorig:LeftUpLeg\", got \"OFSET\""));
   EXPECT_THAT(parse_error(edited("JOINT mixamorig:LeftUpLeg", "JOINT mixamorig:Spine")),

@@ -150,7 +150,7 @@ PY
     expect_status "$(run curve vectorize other_name.csv -o mine.csv)" 2; cmp -s mine.csv curve.csv || fail "the input curve was replaced"
     cp "$source/scenes/paper_arms.json" scene.json; cp -r "$source/scenes/curves" curves
     expect_status "$(run render scene.json -o frames --frames 0-1 --size 64x64 --dump-poses scene.json)" 2
-    expect_in stderr "--dump-poses scene.json: is the scene itself"; expect_nothing_written frames
+    expect_in stderr "--dump-poses scene.json: is an input of this run"; expect_nothing_written frames
     cmp -s scene.json "$source/scenes/paper_arms.json" || fail "the scene was replaced"
     expect_status "$(run render -o frames --frames 0-1 --size 64x64 --dump-poses poses)" 2
     expect_in stderr "--dump-poses poses: is a folder"; expect_nothing_written frames ;;
@@ -530,8 +530,10 @@ PY
     expect_in stderr "still: nothing moves in its 6 frames"
     expect_nothing_written raw.csv; expect_nothing_written track
     # Frames of two sizes.
+    # (A second render into one folder replaces its frame set, so the odd frame is copied in.)
     expect_status "$(run render "$capture" -o sizes --frames 0-1 --size 320x180)" 0
-    expect_status "$(run render "$capture" -o sizes --frames 2-2 --size 480x270)" 0
+    expect_status "$(run render "$capture" -o larger --frames 2-2 --size 480x270)" 0
+    cp larger/frame_00002.png sizes/
     expect_status "$(run acquire sizes -o raw.csv --scene "$capture")" 2
     expect_in stderr "frame_00002.png: the frame is 480x270, expected 320x180"; expect_nothing_written raw.csv
     # Not a video, and nothing at all.
@@ -641,7 +643,7 @@ PY
     expect_nothing_written out.csv
     bad count '9s/ Xrotation//' 'count.bvh:9: CHANNELS 3 of "Arm": expected 3 channel names on the line, got 2'
     bad unknown '9s/Xrotation/Wrotation/' 'unknown.bvh:9: CHANNELS of "Arm": unknown channel "Wrotation"'
-    bad nan '25s/ 10 / nan /' 'nan.bvh:25: frame 1, value 4: expected a finite number, got "nan"'
+    bad nan '25s/ 10 / nan /' 'nan.bvh:25: frame 1, value 4: expected a finite number of magnitude at most 1e6, got "nan"'
     bad few '25s/ 0\r$/\r/' 'few.bvh:25: frame 1: expected 12 values (one per channel), got 11'
     bad many '25s/\r$/ 0\r/' 'many.bvh:25: frame 1: expected 12 values (one per channel), got 13'
     bad more_frames 's/Frames: 3/Frames: 4/' 'more_frames.bvh:26: expected 4 rows of motion (Frames on line 22), got 3'
@@ -692,6 +694,39 @@ PY
       expect_in stderr "nothing this run began writing was left behind"
       expect_only
     done ;;
+  render_rerun_replaces_frames)
+    # A second render into a folder replaces the folder's frame set: frames 0-4 then 0-1 leave
+    # two frames and a stats.json of two; a file of the user's there is left alone.
+    expect_status "$(run render -o out --frames 0-4 --size 160x90)" 0
+    echo "mine" > out/notes.txt
+    expect_status "$(run render -o out --frames 0-1 --size 160x90)" 0
+    [[ "$(ls -A out | tr '\n' ' ')" == "frame_00000.png frame_00001.png notes.txt stats.json " ]] || fail "out/ holds: $(ls -A out)"
+    python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); assert s["summary"]["frames"] == 2, s["summary"]' out/stats.json \
+      || fail "stats.json does not describe the two frames" ;;
+  render_killed_then_rerun)
+    # Killed outright (SIGKILL: no handler runs), a render leaves its staging folder and its
+    # temporary dump; the next run into the same folder removes them, and a live run's are kept.
+    "$crowd" render -o out --characters 2000 --frames 0-59 --dump-poses poses.jsonl >stdout 2>stderr &
+    pid=$!
+    for _ in $(seq 100); do [[ -n "$(ls -A out/.crowd-partial-$pid 2>/dev/null)" ]] && break; sleep 0.1; done
+    kill -KILL $pid; wait $pid
+    [[ -d out/.crowd-partial-$pid && -f poses.jsonl.tmp-$pid ]] || fail "the killed run left no debris to clean: $(ls -A . out)"
+    sleep 30 & alive=$!  # a process that is still running: its staging must survive
+    mkdir out/.crowd-partial-$alive
+    expect_status "$(run render -o out --frames 0-1 --size 160x90 --dump-poses poses.jsonl)" 0
+    kill $alive
+    [[ ! -e out/.crowd-partial-$pid && ! -e poses.jsonl.tmp-$pid ]] || fail "the killed run's debris is still there: $(ls -A . out)"
+    [[ -d out/.crowd-partial-$alive ]] || fail "the staging folder of a live process was removed" ;;
+  bench_interrupted)
+    # Ctrl-C during another long command (here between benchmark points): exit 130, one line,
+    # and no results folder.
+    "$crowd" bench --counts 100,200,300,400,500,600 --frames 20 --warmup 1 --size 160x90 -o results >stdout 2>stderr &
+    pid=$!
+    for _ in $(seq 300); do grep -q "benchmarking" stderr && break; sleep 0.1; done  # the first point is done
+    kill -INT $pid; status=0; wait $pid || status=$?
+    expect_status "$status" 130
+    expect_in stderr "crowd: interrupted (SIGINT)"
+    expect_only ;;
   render_gltf_crowd)
     # Skinned glTF characters waving the CMU wave: near ones drawn as meshes, under validation.
     [[ -d "$source/../shared/data/characters" ]] || skip "the shared glTF characters are absent"
@@ -802,11 +837,11 @@ PY
     expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-bvh /proc/crowd-cannot-write-here)" 2
     expect_in stderr "--export-bvh /proc/crowd-cannot-write-here"
     expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-gltf folder.glb)" 2
-    expect_in stderr "--export-gltf folder.glb: expected a file name, got a folder"
+    expect_in stderr "--export-gltf folder.glb: is a folder, expected a file to write"
     expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-gltf crowd.gltf)" 2
     expect_in stderr "--export-gltf crowd.gltf: expected a .glb file name"
     expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-gltf missing/crowd.glb)" 2
-    expect_in stderr "--export-gltf missing/crowd.glb: expected an existing folder"
+    expect_in stderr "--export-gltf missing/crowd.glb: no folder"
     expect_status "$(run render "$arms" -o f --frames 0 --size 64x64 --export-gltf /proc/crowd.glb)" 2   # fails even as root
     expect_in stderr "--export-gltf /proc/crowd.glb"
     # A good path beside a bad one: neither is written.

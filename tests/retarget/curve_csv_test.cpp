@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "retarget/input_error.h"
+#include "retarget/physical_limits.h"
 #include "tests/retarget/curve_shapes.h"
 
 namespace crowd::retarget {
@@ -111,8 +112,9 @@ TEST(CurveCsv, LoadNamesTheMissingFile) {
 // Random floats of every magnitude (bit patterns), finite ones only.
 float random_float(std::mt19937& random) {
   for (;;) {
+    // Any bit pattern (denormals too) that an input may hold: finite and within kMaxMagnitude.
     const float value = std::bit_cast<float>(static_cast<std::uint32_t>(random()));
-    if (std::isfinite(value)) return value;
+    if (std::isfinite(value) && std::abs(value) <= kMaxMagnitude) return value;
   }
 }
 

@@ -1,5 +1,9 @@
 #include "retarget/json_source.h"
 
+#include <cstddef>
+#include <utility>
+#include <vector>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -91,11 +95,37 @@ TEST(LocateJsonValue, AbsentPathsGiveNothing) {
 }
 
 TEST(LocateJsonValue, TruncatedTextIsSafe) {
+  // Every prefix of the document leaves its outer object open, so no key can be known to be the
+  // last of its name (the one that counts): nothing is located, whatever the prefix holds. Each
+  // prefix is a heap copy of exactly its length, so that reading past its end is an error that
+  // the AddressSanitizer build reports.
   const std::string_view document = kDocument;
+  const auto prefix = [](std::string_view whole, std::size_t length) {
+    return std::vector<char>(whole.begin(), whole.begin() + static_cast<std::ptrdiff_t>(length));
+  };
   for (std::size_t length = 0; length < document.size(); ++length) {
-    const auto text = document.substr(0, length);
-    (void)locate_json_value(text, "/characters/after");
-    (void)locate_json_value(text, "/list/1/x");
+    const std::vector<char> copy = prefix(document, length);
+    const std::string_view text(copy.data(), copy.size());
+    EXPECT_EQ(locate_json_value(text, "/characters/after"), std::nullopt) << "prefix of " << length;
+    EXPECT_EQ(locate_json_value(text, "/list/1/x"), std::nullopt) << "prefix of " << length;
+    EXPECT_EQ(locate_json_value(text, "/name"), std::nullopt) << "prefix of " << length;
+  }
+  EXPECT_THAT(locate_json_value(document, "/characters/after"), Optional(at(9, 14)));
+  EXPECT_THAT(locate_json_value(document, "/list/1/x"), Optional(at(11, 28)));
+
+  // An array's element needs no closing bracket after it: a prefix that holds the first character
+  // of the value locates it where the whole text does; a shorter one locates nothing.
+  constexpr std::string_view kArrays = "[10, [20, 30], \"x\"]";
+  for (const auto& [pointer, offset] : {std::pair{"/0", 1}, std::pair{"/1/1", 10}, std::pair{"/2", 15}}) {
+    ASSERT_THAT(locate_json_value(kArrays, pointer), Optional(at(1, offset + 1))) << pointer;
+    for (std::size_t length = 0; length < kArrays.size(); ++length) {
+      const std::vector<char> copy = prefix(kArrays, length);
+      const auto located = locate_json_value(std::string_view(copy.data(), copy.size()), pointer);
+      if (length > static_cast<std::size_t>(offset))
+        EXPECT_THAT(located, Optional(at(1, offset + 1))) << pointer << " in a prefix of " << length;
+      else
+        EXPECT_EQ(located, std::nullopt) << pointer << " in a prefix of " << length;
+    }
   }
 }
 
@@ -155,7 +185,7 @@ TEST(JsonField, ReadersRejectWithFieldAndValue) {
   const Case cases[] = {
       {R"({"v": 3})", "string|s:1:7: v: expected a string, got 3"},
       {R"({"v": "3"})", "float|s:1:7: v: expected a number, got \"3\""},
-      {R"({"v": 1e300})", "float|s:1:7: v: expected a finite number within float range, got 1e+300"},
+      {R"({"v": 1e300})", "float|s:1:7: v: expected a finite number of magnitude at most 1e+06, got 1e+300"},
       {R"({"v": 1.5})", "unit|s:1:7: v: expected a number in [0, 1], got 1.5"},
       {R"({"v": 0})", "positive|s:1:7: v: expected a positive number, got 0"},
       {R"({"v": -0.5})", "non-negative|s:1:7: v: expected a non-negative number, got -0.5"},

@@ -258,7 +258,7 @@ TEST_F(SceneMotion, EveryBadMotionValueIsRejected) {
       {R"("curve": "wave.json", "iterations": 2000)", "motion.iterations: expected at most 1024, got 2000"},
       {R"("curve": "wave.json", "iterations": -1)",
        "motion.iterations: expected an iteration count in [0, 1024], got -1"},
-      {R"("curve": "wave.json", "tolerance": 0)", "motion.tolerance: expected a positive number, got 0"},
+      {R"("curve": "wave.json", "tolerance": 0)", "motion.tolerance: expected a number in [1e-07, 1e+06], got 0"},
       {R"("curve": "wave.json", "speed": 0)", "motion.speed: expected a value > 0, got 0"},
       {R"("curve": "wave.json", "speed": {"min": 0.5, "max": 200})",
        "motion.speed.max: expected a number in [0, 100], got 200"},

@@ -14,6 +14,7 @@
 #include "retarget/float_text.h"
 #include "retarget/input_error.h"
 #include "retarget/vectorize.h"
+#include "retarget/physical_limits.h"
 #include "tests/retarget/curve_shapes.h"
 
 namespace crowd::retarget {
@@ -27,8 +28,9 @@ std::uint32_t bits(float value) { return std::bit_cast<std::uint32_t>(value); }
 
 float random_float(std::mt19937& random) {
   for (;;) {
+    // Any bit pattern (denormals too) that an input may hold: finite and within kMaxMagnitude.
     const float value = std::bit_cast<float>(static_cast<std::uint32_t>(random()));
-    if (std::isfinite(value)) return value;
+    if (std::isfinite(value) && std::abs(value) <= kMaxMagnitude) return value;
   }
 }
 

@@ -19,6 +19,7 @@
 #include "tools/frame_range.h"
 #include "tools/gpu_session.h"
 #include "tools/interruption.h"
+#include "tools/output_paths.h"
 
 namespace crowd::tools {
 namespace {
@@ -66,6 +67,14 @@ int run_view(const ViewCli& cli) {
   if (!cli.script.empty()) options.script = engine::viewer::load_input_script(cli.script);
   if (!cli.record_to.ends_with(".json"))
     throw retarget::InputError("--record-to " + cli.record_to + ": expected a .json file (a VectorCurve)");
+  // Checked before a window opens: a recording saved at the end of a session must not find its
+  // path refused, nor replace an input.
+  check_output_file(cli.record_to, "--record-to");
+  check_not_an_input(cli.record_to, "--record-to");
+  if (!cli.screenshot.empty()) {
+    check_output_file(cli.screenshot, "--screenshot");
+    check_not_an_input(cli.screenshot, "--screenshot");
+  }
   options.record_path = cli.record_to;
   if (cli.characters) {
     if (*cli.characters < 1 || *cli.characters > retarget::kMaxCharacters)

@@ -15,9 +15,9 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <regex>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -217,8 +217,10 @@ bool video_in_folder(const std::string& video) {
 
 // The names a render writes into its output folder (and owns there: see OutputFolder::commit).
 bool is_frame_file_name(const std::string& name) {
-  static const std::regex frame(R"(frame_\d+\.png)");
-  return std::regex_match(name, frame);
+  constexpr std::string_view prefix = "frame_", suffix = ".png";
+  if (name.size() <= prefix.size() + suffix.size() || !name.starts_with(prefix) || !name.ends_with(suffix)) return false;
+  const std::string_view digits = std::string_view(name).substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  return digits.find_first_not_of("0123456789") == std::string_view::npos;
 }
 
 // Every output path, before the first frame: each may replace only a regular file, none is one of

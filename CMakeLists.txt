@@ -16,6 +16,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# PNG encoding of captured frames (engine/png_file.cpp): libspng, one call per image at zlib level 1
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 # The viewer (engine/viewer): window and HUD.
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

@@ -20,4 +20,4 @@ add_library(crowd_engine STATIC
 target_include_directories(crowd_engine PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(crowd_engine
   PUBLIC crowd_retarget crowd_shaders Vulkan::Vulkan crowd_glm
-  PRIVATE crowd_assets PkgConfig::STB crowd_warnings)
+  PRIVATE crowd_assets PkgConfig::STB PkgConfig::SPNG crowd_warnings)

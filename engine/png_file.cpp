@@ -1,40 +1,65 @@
 #include "engine/png_file.h"
 
+#include <cstdlib>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
+#include <spng.h>
 #include <stb/stb_image.h>
-#include <stb/stb_image_write.h>
+#include <zlib.h>
 
 #include "engine/atomic_file.h"
 
 namespace crowd::engine {
 
 namespace {
-void append_bytes(void* context, void* data, int size) {
-  auto* out = static_cast<std::vector<unsigned char>*>(context);
-  const auto* bytes = static_cast<const unsigned char*>(data);
-  out->insert(out->end(), bytes, bytes + size);
+struct ContextDeleter {
+  void operator()(spng_ctx* context) const { spng_ctx_free(context); }
+};
+
+void check(int result, const char* step) {
+  if (result != 0) throw std::runtime_error(std::string("PNG encoding failed (") + step + "): " + spng_strerror(result));
 }
 }  // namespace
 
-void write_png(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,
-               std::span<const std::uint8_t> rgba) {
-  if (rgba.size() < std::size_t{width} * height * 4) throw std::invalid_argument("write_png: too few pixels");
-  std::vector<std::uint8_t> rgb(std::size_t{width} * height * 3);
-  for (std::size_t i = 0, n = std::size_t{width} * height; i < n; ++i) {
+std::vector<std::uint8_t> encode_png(std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> rgba) {
+  const std::size_t pixel_count = std::size_t{width} * height;
+  if (rgba.size() < pixel_count * 4) throw std::invalid_argument("encode_png: too few pixels");
+  std::vector<std::uint8_t> rgb(pixel_count * 3);
+  for (std::size_t i = 0; i < pixel_count; ++i) {
     rgb[i * 3 + 0] = rgba[i * 4 + 0];
     rgb[i * 3 + 1] = rgba[i * 4 + 1];
     rgb[i * 3 + 2] = rgba[i * 4 + 2];
   }
-  std::vector<unsigned char> encoded;
-  // Level 4 instead of stb's 8: about twice as fast for files a few percent larger; frame capture
-  // of long sequences is bound by encoding.
-  stbi_write_png_compression_level = 4;
-  if (!stbi_write_png_to_func(append_bytes, &encoded, static_cast<int>(width), static_cast<int>(height), 3,
-                              rgb.data(), static_cast<int>(width * 3)))
-    throw std::runtime_error(path.string() + ": PNG encoding failed");
-  write_file_atomically(path, encoded);
+  std::unique_ptr<spng_ctx, ContextDeleter> context(spng_ctx_new(SPNG_CTX_ENCODER));
+  if (!context) throw std::bad_alloc();
+  check(spng_set_option(context.get(), SPNG_ENCODE_TO_BUFFER, 1), "buffer");
+  // Capture of long sequences is bound by encoding, so speed wins over size: zlib level 1 with
+  // row filtering off. Measured on rendered 1280×720 frames, this is 5× faster than stb's
+  // encoder at level 4 and the files are 16% smaller (flat shading and sky gradients compress
+  // well unfiltered; libpng at the same settings is as fast, with a setjmp API).
+  check(spng_set_option(context.get(), SPNG_IMG_COMPRESSION_LEVEL, 1), "level");
+  check(spng_set_option(context.get(), SPNG_FILTER_CHOICE, SPNG_DISABLE_FILTERING), "filter");
+  check(spng_set_option(context.get(), SPNG_IMG_COMPRESSION_STRATEGY, Z_DEFAULT_STRATEGY), "strategy");
+  spng_ihdr header{};
+  header.width = width;
+  header.height = height;
+  header.bit_depth = 8;
+  header.color_type = SPNG_COLOR_TYPE_TRUECOLOR;
+  check(spng_set_ihdr(context.get(), &header), "header");
+  check(spng_encode_image(context.get(), rgb.data(), rgb.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE), "image");
+  std::size_t size = 0;
+  int error = 0;
+  std::unique_ptr<void, decltype(&std::free)> buffer(spng_get_png_buffer(context.get(), &size, &error), &std::free);
+  check(error, "buffer");
+  const auto* bytes = static_cast<const std::uint8_t*>(buffer.get());
+  return std::vector<std::uint8_t>(bytes, bytes + size);
+}
+
+void write_png(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,
+               std::span<const std::uint8_t> rgba) {
+  write_file_atomically(path, encode_png(width, height, rgba));
 }
 
 RgbaImage read_png(const std::filesystem::path& path) {

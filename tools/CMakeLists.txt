@@ -4,6 +4,8 @@ configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/tools/version
 add_library(crowd_cli STATIC
   acquire_command.cpp
   animation_export_command.cpp
+  background_writer.cpp
+  bench_capture.cpp
   bench_command.cpp
   cpu_crowd_timer.cpp
   curve_command.cpp
@@ -16,6 +18,7 @@ add_library(crowd_cli STATIC
   svg_canvas.cpp
   info_command.cpp
   render_command.cpp
+  frame_capture.cpp
   frame_range.cpp
   frame_statistics.cpp
   error_text.cpp

@@ -31,6 +31,7 @@
 #include "retarget/crowd_motion.h"
 #include "retarget/input_error.h"
 #include "retarget/scene.h"
+#include "tools/bench_capture.h"
 #include "tools/commands.h"
 #include "tools/cpu_crowd_timer.h"
 #include "tools/frame_range.h"
@@ -52,6 +53,7 @@ struct BenchOptions {
   std::string size = "1280x720";
   bool no_render = false;
   int cpu_sample = 100000;       // characters the CPU reference is timed on (per-character cost scales)
+  std::string capture;           // frame counts for the capture throughput; empty: not measured
   std::string output = "bench";
   GpuOptions gpu;
 };
@@ -282,6 +284,8 @@ int run_bench(const BenchOptions& options) {
   if (options.joints_count < 1) throw retarget::InputError("--joints-count: expected at least 1");
   if (options.cpu_sample < 1) throw retarget::InputError("--cpu-sample: expected at least 1");
   const auto size = parse_image_size(options.size, "--size");
+  const std::vector<int> capture_counts =
+      options.capture.empty() ? std::vector<int>{} : parse_list(options.capture, "--capture", 1, 100000);
   const retarget::Scene base = options.scene.empty() ? retarget::builtin_scene("default") : retarget::load_scene(options.scene);
   if (!base.motion.enabled) throw retarget::InputError("crowd bench needs a scene with a motion section");
   const VkExtent2D extent{static_cast<std::uint32_t>(size.width), static_cast<std::uint32_t>(size.height)};
@@ -310,6 +314,11 @@ int run_bench(const BenchOptions& options) {
       progress.advance(static_cast<int>(points.size()));
     }
     progress.finish();
+    nlohmann::json capture = nlohmann::json::array();
+    if (!capture_counts.empty()) {
+      std::printf("\n");
+      capture = measure_capture(*context, base, capture_counts, output.path() / "capture-scratch");
+    }
 
     nlohmann::json results = nlohmann::json::array();
     for (const auto& p : points)
@@ -331,7 +340,8 @@ int run_bench(const BenchOptions& options) {
         {"method",
          "GPU times from timestamp queries; per-pass compute times are differences of the medians of the compute pass "
          "stopped after each pass; CPU reference timed on cpu_reference_sample characters and scaled to the crowd"},
-        {"points", results}};
+        {"points", results},
+        {"capture", capture}};
     output.write_staged([&] {
       engine::write_file_atomically(output.staged("results.json"), document.dump(2) + "\n");
       engine::write_file_atomically(output.staged("results.csv"), csv_of(points));
@@ -361,11 +371,15 @@ Command add_bench_command(CLI::App& app) {
   command->add_option("--cpu-sample", options->cpu_sample,
                       "Characters the CPU reference is timed on; its time is scaled to the whole crowd")
       ->capture_default_str();
+  command->add_option("--capture", options->capture,
+                      "Also measure capture throughput on the scene as given: frame counts, comma-separated (e.g. "
+                      "60,600); frames/s rendered alone against rendered and written as PNG")
+      ->capture_default_str();
   command->add_option("-o,--output", options->output, "Output folder for results.json and results.csv")
       ->capture_default_str();
   // tools/benchmark.sh passes the full sweep and lets the user's own options override it.
   for (const char* name : {"--counts", "--joints", "--joints-count", "--frames", "--warmup", "--size", "--cpu-sample",
-                           "--output"})
+                           "--capture", "--output"})
     command->get_option(name)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   add_gpu_options(*command, options->gpu);
   return {command, [options] { return run_bench(*options); }};

@@ -30,6 +30,7 @@
 #include "retarget/scene.h"
 #include "tools/animation_export_command.h"
 #include "tools/commands.h"
+#include "tools/frame_capture.h"
 #include "tools/frame_range.h"
 #include "tools/frame_statistics.h"
 #include "tools/gpu_session.h"
@@ -153,7 +154,8 @@ Summary summarize(const std::vector<FrameRecord>& records) {
 
 nlohmann::json stats_json(const retarget::Scene& scene, const engine::Context& context,
                           const engine::CrowdRenderer& renderer, const std::vector<FrameRecord>& records,
-                          const Summary& summary, const ReachTally& reach, double total_seconds) {
+                          const Summary& summary, const ReachTally& reach, double capture_seconds,
+                          double total_seconds) {
   nlohmann::json frames = nlohmann::json::array();
   for (const auto& r : records)
     frames.push_back({{"frame", r.frame},
@@ -204,6 +206,9 @@ nlohmann::json stats_json(const retarget::Scene& scene, const engine::Context& c
             {"dropped_fraction", summary.dropped_fraction},
             {"missed_targets", summary.missed},
             {"missed_note", "a target is missed when the solved effector ends farther than motion.tolerance from it"},
+            {"capture_seconds", capture_seconds},
+            {"capture_note", "from the first frame's start until every frame's PNG is written (encoding overlaps rendering)"},
+            {"capture_frames_per_second", capture_seconds > 0.0 ? static_cast<double>(records.size()) / capture_seconds : 0.0},
             {"total_seconds", total_seconds}}},
           {"reach", reach_json},
           {"frames", frames}};
@@ -289,6 +294,9 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
   ReachTally reach(scene, characters, renderer.data());
   Progress progress("rendering", frame_count);
   std::vector<FrameRecord> records;
+  // Declared after `output`, so an interrupted run stops its encoders before the staging goes.
+  FrameCapture capture(output, extent.width, extent.height);
+  const auto capture_start = std::chrono::steady_clock::now();
   for (int frame = scene.render.first_frame; frame <= scene.render.last_frame; ++frame) {
     throw_if_interrupted();
     const auto frame_start = std::chrono::steady_clock::now();
@@ -301,9 +309,7 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
                                "position, target or error (" + std::to_string(record.gpu.non_finite_characters) +
                                " characters in this frame); nothing was written");
     record.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
-    output.write_staged([&] {
-      engine::write_png(output.staged(frame_file_name(frame)), extent.width, extent.height, renderer.target().pixels());
-    });
+    capture.add(frame_file_name(frame), renderer.target().pixels());
     if (scene.motion.enabled) {
       const auto drive_results = renderer.read_drive_results();
       reach.add_frame(drive_results);
@@ -315,6 +321,8 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
     records.push_back(record);
     progress.advance(static_cast<int>(records.size()));
   }
+  capture.finish();
+  const double capture_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - capture_start).count();
   progress.finish();
   if (ffmpeg) {
     const std::filesystem::path video = options.video;
@@ -325,7 +333,7 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const Summary summary = summarize(records);
-  const std::string stats = stats_json(scene, *context, renderer, records, summary, reach, seconds).dump(2) + "\n";
+  const std::string stats = stats_json(scene, *context, renderer, records, summary, reach, capture_seconds, seconds).dump(2) + "\n";
   output.write_staged([&] { engine::write_file_atomically(output.staged("stats.json"), stats); });
   throw_if_interrupted();  // the last moment at which nothing has been moved into place
   output.commit(is_frame_file_name);
@@ -345,6 +353,8 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
                 "driver's shader compilation\n",
                 summary.median_wall_ms, summary.median_compute_ms, summary.median_render_ms);
   }
+  std::printf("capture:    %.2f s for the frames and their PNG files, %.1f frames/s\n", capture_seconds,
+              static_cast<double>(frame_count) / capture_seconds);
   if (scene.motion.enabled) {
     std::printf("effectors:  mean error %.3g m, max %.3g m, %.1f%% of targets clamped to reach", summary.mean_error,
                 summary.max_error, 100.0 * summary.clamped_fraction);

@@ -89,4 +89,32 @@ TEST(PngFile, RoundTrips) {
   fs::remove_all(folder);
 }
 
+// A frame-sized image of noise, flat areas and gradients (what a frame holds): decodes to the
+// same pixels, and the same pixels always encode to the same bytes (byte-identical captures).
+TEST(PngFile, LargeImageRoundTripsAndEncodesDeterministically) {
+  const std::uint32_t width = 641, height = 359;  // odd sizes: no row happens to align
+  std::vector<std::uint8_t> rgba(std::size_t{width} * height * 4);
+  std::uint32_t state = 12345u;
+  for (std::uint32_t y = 0; y < height; ++y)
+    for (std::uint32_t x = 0; x < width; ++x) {
+      state = state * 1664525u + 1013904223u;
+      std::uint8_t* p = &rgba[(std::size_t{y} * width + x) * 4];
+      const bool noisy = x < width / 3;
+      p[0] = noisy ? std::uint8_t(state >> 24) : std::uint8_t(x);
+      p[1] = noisy ? std::uint8_t(state >> 16) : std::uint8_t(y);
+      p[2] = x > 2 * width / 3 ? 200 : std::uint8_t(x + y);
+      p[3] = 255;
+    }
+  const auto first = crowd::engine::encode_png(width, height, rgba);
+  EXPECT_EQ(crowd::engine::encode_png(width, height, rgba), first);
+  const auto folder = fresh_folder("png-large");
+  crowd::engine::write_png(folder / "frame.png", width, height, rgba);
+  const auto back = crowd::engine::read_png(folder / "frame.png");
+  EXPECT_EQ(back.width, width);
+  EXPECT_EQ(back.height, height);
+  EXPECT_EQ(back.pixels, rgba);
+  EXPECT_THROW(crowd::engine::encode_png(width, height, std::span(rgba).first(rgba.size() - 1)), std::invalid_argument);
+  fs::remove_all(folder);
+}
+
 }  // namespace

@@ -1,12 +1,14 @@
 add_library(crowd_engine STATIC
   atomic_file.cpp
   barriers.cpp
+  bench_baselines.cpp
   buffer.cpp
   camera.cpp
   commands.cpp
   context.cpp
   crowd_gpu_data.cpp
   crowd_renderer.cpp
+  frame_uniforms.cpp
   image.cpp
   memory.cpp
   overlay_lines.cpp

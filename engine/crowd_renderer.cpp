@@ -11,6 +11,7 @@
 #include "engine/barriers.h"
 #include "engine/camera.h"
 #include "engine/commands.h"
+#include "engine/frame_uniforms.h"
 #include "engine/overlay_lines.h"
 #include "engine/pipeline.h"
 #include "engine/skinned_meshes.h"
@@ -266,26 +267,9 @@ void CrowdRenderer::create_descriptors() {
 }
 
 void CrowdRenderer::write_frame_uniforms(float seconds, std::uint32_t stage) {
-  const VkExtent2D extent = target_->extent();
-  const auto camera = camera_matrices(camera_, static_cast<float>(extent.width) / static_cast<float>(extent.height));
-  const auto& light = scene_.light;
-  const auto& ground = scene_.ground;
   gpu::FrameUniforms& u = uniforms_;
-  u.view = camera.view;
-  u.projection = camera.projection;
-  u.view_projection = camera.view_projection;
-  std::copy(camera.frustum.begin(), camera.frustum.end(), u.frustum);
-  // w: pixels per unit of tan(angle off the view axis), to turn a sphere's angular size into
-  // its projected radius for the level of detail.
-  const float pixels_per_tan = static_cast<float>(extent.height) / (2.0f * std::tan(0.5f * camera_.fov_y));
-  u.camera_position = glm::vec4(camera_.position, pixels_per_tan);
-  u.light_direction = glm::vec4(glm::normalize(light.direction), light.ambient);
-  u.light_color = glm::vec4(light.color, light.intensity);
-  u.sky_color = glm::vec4(light.sky_color, 0.0f);
-  u.ground_color = glm::vec4(ground.color, ground.size);
-  u.grid_color = glm::vec4(ground.grid_color, ground.grid_spacing);
-  u.background = glm::vec4(scene_.render.background, 0.0f);
-  u.time = glm::vec4(seconds, scene_.render.lod_pixels, scene_.render.lod_distant_pixels, scene_.render.lod_mesh_pixels);
+  fill_view_and_light(u, scene_, camera_, target_->extent());
+  u.time.x = seconds;
   u.counts = glm::uvec4(character_count_, scene_.motion.enabled ? 1u : 0u, stage, kCapsulesPerInstance);
   const auto split = [](VkDeviceAddress a) {
     return glm::uvec2(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(a >> 32));

@@ -1,5 +1,7 @@
 #include "engine/pipeline.h"
 
+#include <algorithm>
+
 #include "engine/vulkan_error.h"
 #include "shaders/shader_library.h"
 
@@ -44,13 +46,15 @@ UniqueHandle<VkPipelineLayout> create_pipeline_layout(const Context& context,
 }
 
 UniqueHandle<VkPipeline> create_compute_pipeline(const Context& context, const std::string& shader_name,
-                                                 VkPipelineLayout layout, const std::string& debug_name) {
+                                                 VkPipelineLayout layout, const std::string& debug_name,
+                                                 const VkSpecializationInfo* specialization) {
   auto module = create_shader_module(context, shader_name);
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   info.stage.module = module.get();
   info.stage.pName = "main";
+  info.stage.pSpecializationInfo = specialization;
   info.layout = layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
   CROWD_VK(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
@@ -129,6 +133,48 @@ UniqueHandle<VkPipeline> create_graphics_pipeline(const Context& context, const 
   CROWD_VK(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
   context.name(pipeline, debug_name);
   return {context.device(), pipeline, vkDestroyPipeline};
+}
+
+OwnedDescriptorSet create_descriptor_set(const Context& context, VkDescriptorSetLayout layout,
+                                         std::span<const BufferBinding> bindings, const std::string& debug_name) {
+  std::vector<VkDescriptorPoolSize> sizes;
+  for (const auto& b : bindings) {
+    auto same = std::find_if(sizes.begin(), sizes.end(), [&](const VkDescriptorPoolSize& s) { return s.type == b.type; });
+    if (same == sizes.end())
+      sizes.push_back({b.type, 1});
+    else
+      ++same->descriptorCount;
+  }
+  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pool_info.maxSets = 1;
+  pool_info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
+  pool_info.pPoolSizes = sizes.data();
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  CROWD_VK(vkCreateDescriptorPool(context.device(), &pool_info, nullptr, &pool));
+  OwnedDescriptorSet out;
+  out.pool = {context.device(), pool, vkDestroyDescriptorPool};
+  context.name(pool, debug_name + ".pool");
+
+  VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  info.descriptorPool = pool;
+  info.descriptorSetCount = 1;
+  info.pSetLayouts = &layout;
+  CROWD_VK(vkAllocateDescriptorSets(context.device(), &info, &out.set));
+  context.name(out.set, debug_name);
+
+  std::vector<VkDescriptorBufferInfo> infos(bindings.size());
+  std::vector<VkWriteDescriptorSet> writes(bindings.size());
+  for (std::size_t i = 0; i < bindings.size(); ++i) {
+    infos[i] = {bindings[i].buffer, 0, VK_WHOLE_SIZE};
+    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[i].dstSet = out.set;
+    writes[i].dstBinding = bindings[i].binding;
+    writes[i].descriptorCount = 1;
+    writes[i].descriptorType = bindings[i].type;
+    writes[i].pBufferInfo = &infos[i];
+  }
+  vkUpdateDescriptorSets(context.device(), static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
+  return out;
 }
 
 }  // namespace crowd::engine

@@ -23,8 +23,23 @@ UniqueHandle<VkPipelineLayout> create_pipeline_layout(const Context& context,
                                                       std::uint32_t push_constant_bytes,
                                                       const std::string& debug_name);
 
+// `specialization` (optional) sets the shader's constant_id constants.
 UniqueHandle<VkPipeline> create_compute_pipeline(const Context& context, const std::string& shader_name,
-                                                 VkPipelineLayout layout, const std::string& debug_name);
+                                                 VkPipelineLayout layout, const std::string& debug_name,
+                                                 const VkSpecializationInfo* specialization = nullptr);
+
+// A descriptor set of one layout, in a pool of its own that frees it, its bindings written once.
+struct BufferBinding {
+  std::uint32_t binding;
+  VkDescriptorType type;  // a uniform or storage buffer
+  VkBuffer buffer;        // the whole buffer is bound
+};
+struct OwnedDescriptorSet {
+  UniqueHandle<VkDescriptorPool> pool;
+  VkDescriptorSet set = VK_NULL_HANDLE;  // freed with the pool
+};
+OwnedDescriptorSet create_descriptor_set(const Context& context, VkDescriptorSetLayout layout,
+                                         std::span<const BufferBinding> bindings, const std::string& debug_name);
 
 struct GraphicsPipelineDesc {
   std::string vertex_shader;   // embedded shader names

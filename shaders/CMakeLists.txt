@@ -14,7 +14,13 @@ set(CROWD_SHADER_SOURCES
   mesh.vert
   mesh.frag
   shadow.vert
-  shadow.frag)
+  shadow.frag
+  # the bare references of `crowd bench --baselines`
+  baseline_rest_pose.comp
+  baseline_two_bone.comp
+  baseline_capsule_write.comp
+  baseline_mesh.vert
+  baseline_mesh.frag)
 
 set(spv_dir "${CMAKE_CURRENT_BINARY_DIR}/spv")
 set(spv_files "")

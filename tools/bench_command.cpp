@@ -26,7 +26,9 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/atomic_file.h"
+#include "engine/bench_baselines.h"
 #include "engine/crowd_renderer.h"
+#include "engine/vulkan_error.h"
 #include "retarget/crowd.h"
 #include "retarget/crowd_motion.h"
 #include "retarget/input_error.h"
@@ -54,6 +56,7 @@ struct BenchOptions {
   bool no_render = false;
   int cpu_sample = 100000;       // characters the CPU reference is timed on (per-character cost scales)
   std::string capture;           // frame counts for the capture throughput; empty: not measured
+  bool baselines = false;        // also time the bare reference kernels and renderers
   std::string output = "bench";
   GpuOptions gpu;
 };
@@ -129,6 +132,38 @@ struct Point {
   std::string status = "ok";
   nlohmann::json values;
 };
+
+// The bare reference programs (engine/bench_baselines.h) on the same crowd and camera, and each
+// product figure as a ratio to its reference or goal: below 1 the product is faster.
+void add_baselines(nlohmann::json& v, engine::Context& context, const retarget::Scene& scene,
+                   const std::vector<retarget::Character>& characters, std::uint32_t chains, VkExtent2D extent,
+                   int frames, bool render) {
+  engine::BaselineTimes t;
+  try {
+    engine::BenchBaselines baselines(context, scene, characters, chains, extent);
+    t = baselines.measure(frames);
+  } catch (const engine::VulkanError& e) {
+    v["baseline_status"] = std::string("does not fit: ") + e.what();
+    return;
+  }
+  const auto ratio = [](double a, double b) { return b > 0.0 ? nlohmann::json(a / b) : nlohmann::json(nullptr); };
+  v["baseline_rest_pose_ms"] = t.rest_pose_ms;
+  v["baseline_two_bone_ms"] = t.two_bone_ms;
+  v["baseline_capsule_write_ms"] = t.capsule_write_ms;
+  v["baseline_impostor_draw_ms"] = render ? nlohmann::json(t.impostor_draw_ms) : nlohmann::json(nullptr);
+  v["baseline_mesh_draw_ms"] = render ? nlohmann::json(t.mesh_draw_ms) : nlohmann::json(nullptr);
+  v["ratio_rest_pose_to_bare"] = ratio(v["gpu_rest_pose_ms"].get<double>(), t.rest_pose_ms);
+  v["ratio_ik_to_bare_two_bone"] = ratio(v["gpu_ik_ms"].get<double>(), t.two_bone_ms);
+  v["ratio_pose_instances_to_bare_capsule_write"] = ratio(v["gpu_pose_instances_ms"].get<double>(), t.capsule_write_ms);
+  v["ratio_compute_to_cpu_all_threads"] =
+      ratio(v["gpu_compute_ms_median"].get<double>(), v["cpu_reference_ms_all_threads"].get<double>());
+  if (render) {
+    const double frame = v["gpu_frame_compute_ms_median"].get<double>() + v["gpu_render_ms_median"].get<double>();
+    v["gpu_frame_ms_median"] = frame;
+    v["ratio_frame_to_bare_impostors"] = ratio(frame, t.impostor_draw_ms);
+    v["ratio_naive_mesh_to_frame"] = ratio(t.mesh_draw_ms, frame);
+  }
+}
 
 Point measure(const std::string& sweep, const retarget::Scene& scene, engine::Context& context,
               const BenchOptions& options, VkExtent2D extent) {
@@ -217,7 +252,11 @@ Point measure(const std::string& sweep, const retarget::Scene& scene, engine::Co
   v["cpu_reference_threads"] = threads;
   v["cpu_reference_sample"] = sample;
   v["gpu_memory_mib"] = static_cast<double>(renderer->device_bytes()) / (1024.0 * 1024.0);
+  v["gpu_bytes_per_character"] = static_cast<double>(renderer->device_bytes()) / static_cast<double>(characters.size());
   v["process_peak_rss_mib"] = peak_rss_mib();
+  const auto chains = static_cast<std::uint32_t>(renderer->data().drive_count);
+  renderer.reset();  // the baselines' buffers take its place (a million characters fill the device)
+  if (options.baselines) add_baselines(v, context, scene, characters, chains, extent, options.frames, !options.no_render);
   return point;
 }
 
@@ -237,8 +276,14 @@ const char* kCsvColumns[] = {"frame_wall_ms_median", "frame_wall_ms_p95", "gpu_c
                              "gpu_rest_pose_ms", "gpu_mapping_ms", "gpu_ik_ms", "gpu_pose_instances_ms",
                              "gpu_render_ms_median", "characters_per_second", "solves_per_second",
                              "bone_iterations_per_second", "cpu_reference_ms_1_thread", "cpu_reference_ms_all_threads",
-                             "gpu_memory_mib", "process_peak_rss_mib", "characters_drawn", "skinned_characters_drawn",
-                             "triangles_drawn"};
+                             "gpu_memory_mib", "gpu_bytes_per_character", "process_peak_rss_mib", "characters_drawn",
+                             "skinned_characters_drawn", "triangles_drawn",
+                             // with --baselines
+                             "gpu_frame_ms_median", "baseline_rest_pose_ms", "baseline_two_bone_ms",
+                             "baseline_capsule_write_ms", "baseline_impostor_draw_ms", "baseline_mesh_draw_ms",
+                             "ratio_rest_pose_to_bare", "ratio_ik_to_bare_two_bone",
+                             "ratio_pose_instances_to_bare_capsule_write", "ratio_compute_to_cpu_all_threads",
+                             "ratio_frame_to_bare_impostors", "ratio_naive_mesh_to_frame"};
 
 std::string csv_of(const std::vector<Point>& points) {
   std::string out = "sweep,characters,joints,status";
@@ -250,7 +295,7 @@ std::string csv_of(const std::vector<Point>& points) {
     out += p.sweep + "," + std::to_string(p.characters) + "," + std::to_string(p.joints) + ",\"" + status + "\"";
     for (const char* c : kCsvColumns) {
       out += ",";
-      if (p.values.contains(c)) {
+      if (p.values.contains(c) && p.values[c].is_number()) {
         std::ostringstream number;
         number << p.values[c].get<double>();
         out += number.str();
@@ -371,6 +416,10 @@ Command add_bench_command(CLI::App& app) {
   command->add_option("--cpu-sample", options->cpu_sample,
                       "Characters the CPU reference is timed on; its time is scaled to the whole crowd")
       ->capture_default_str();
+  command->add_flag("--baselines", options->baselines,
+                    "Also time bare reference kernels (rest pose, two-bone solve, capsule write), a bare one-draw "
+                    "impostor renderer and a naive instanced mesh on the same crowd and camera, and report the "
+                    "product's figures as ratios to them");
   command->add_option("--capture", options->capture,
                       "Also measure capture throughput on the scene as given: frame counts, comma-separated (e.g. "
                       "60,600); frames/s rendered alone against rendered and written as PNG")

@@ -5,6 +5,9 @@
                      the number of characters, log-log, with the 30 and 60 fps lines
   cpu_vs_gpu.png     the compute pass against the CPU reference (1 thread, all threads)
   joints.png         per-character cost against the driven chain's joints (if swept)
+  ratios.png         each product figure as a ratio to its bare reference or goal (with
+                     `crowd bench --baselines`), log x, with the goal lines
+  capture.png        frames/s rendered alone and rendered + written as PNG (with --capture)
 
 Usage: tools/plot_bench.py RESULTS_DIR     (matplotlib from Debian: python3-matplotlib)
 """
@@ -40,9 +43,30 @@ def finish(fig, ax, folder, name):
 
 
 def series(points, key):
-    xs = [p["characters"] for p in points if p["status"] == "ok" and p["values"].get(key, 0) > 0]
-    ys = [p["values"][key] for p in points if p["status"] == "ok" and p["values"].get(key, 0) > 0]
-    return xs, ys
+    """The positive values of `key` (a log axis cannot draw 0), and how many were 0."""
+    values = [(p["characters"], p["values"].get(key)) for p in points if p["status"] == "ok"]
+    kept = [(x, y) for x, y in values if isinstance(y, (int, float)) and y > 0]
+    zeros = sum(1 for _, y in values if y == 0)
+    return [x for x, _ in kept], [y for _, y in kept], zeros
+
+
+def with_zeros(label, zeros):
+    return label + (f" (0 at {zeros} point{'s' if zeros > 1 else ''}, not drawn)" if zeros else "")
+
+
+def draw_lines(ax, points, lines):
+    """One line per (key, label, colour, style) against the character count."""
+    for key, label, color, style in lines:
+        xs, ys, zeros = series(points, key)
+        if xs:
+            ax.plot(xs, ys, style, color=color, marker="o", markersize=3, label=with_zeros(label, zeros))
+
+
+def log_log(ax, ylabel):
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("characters")
+    ax.set_ylabel(ylabel)
 
 
 def plot_counts(doc, folder):
@@ -57,19 +81,13 @@ def plot_counts(doc, folder):
              ("gpu_mapping_ms", "  compute: curve mapping", "tab:orange", "--"),
              ("gpu_ik_ms", "  compute: IK", "tab:green", "--"),
              ("gpu_pose_instances_ms", "  compute: pose + instances", "tab:purple", "--")]
-    for key, label, color, style in lines:
-        xs, ys = series(points, key)
-        if xs:
-            ax.plot(xs, ys, style, color=color, marker="o", markersize=3, label=label)
+    draw_lines(ax, points, lines)
     for fps, style in ((30, ":"), (60, "-.")):
         ax.axhline(1000.0 / fps, color="gray", linestyle=style, linewidth=1)
         ax.text(1.0, 1000.0 / fps, f"{fps} fps ", color="gray", va="bottom", ha="right", fontsize=8,
                 transform=ax.get_yaxis_transform())
     skipped = [p["characters"] for p in points if p["status"] != "ok"]
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("characters")
-    ax.set_ylabel("milliseconds per frame (median)")
+    log_log(ax, "milliseconds per frame (median)")
     title = "Frame cost against crowd size"
     if skipped:
         title += f" (did not fit: {', '.join(str(s) for s in skipped)})"
@@ -82,16 +100,10 @@ def plot_cpu(doc, folder):
     if not points:
         return None
     fig, ax = plt.subplots(figsize=(8, 5.5))
-    for key, label, color in (("gpu_compute_ms_median", "GPU compute pass", "tab:red"),
-                              ("cpu_reference_ms_1_thread", "CPU reference, 1 thread", "tab:gray"),
-                              ("cpu_reference_ms_all_threads", "CPU reference, all threads", "k")):
-        xs, ys = series(points, key)
-        if xs:
-            ax.plot(xs, ys, color=color, marker="o", markersize=3, label=label)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("characters")
-    ax.set_ylabel("milliseconds per frame")
+    draw_lines(ax, points, [("gpu_compute_ms_median", "GPU compute pass", "tab:red", "-"),
+                            ("cpu_reference_ms_1_thread", "CPU reference, 1 thread", "tab:gray", "-"),
+                            ("cpu_reference_ms_all_threads", "CPU reference, all threads", "k", "-")])
+    log_log(ax, "milliseconds per frame")
     ax.set_title("Retarget + IK + pose: GPU against the CPU reference\n" + subtitle(doc), fontsize=10)
     return finish(fig, ax, folder, "cpu_vs_gpu.png")
 
@@ -119,6 +131,48 @@ def plot_joints(doc, folder):
     return finish(fig, ax, folder, "joints.png")
 
 
+def plot_ratios(doc, folder):
+    points = [p for p in doc["points"] if p["sweep"] == "count"]
+    if not any("ratio_compute_to_cpu_all_threads" in p["values"] for p in points):
+        return None
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    lines = [("ratio_frame_to_bare_impostors", "product frame / bare 12-capsule impostor draw (goal ≤ 1)", "tab:blue", "-"),
+             ("ratio_naive_mesh_to_frame", "naive instanced mesh / product frame (goal ≥ 3)", "tab:cyan", "-"),
+             ("ratio_compute_to_cpu_all_threads", "GPU compute / CPU reference, all threads (goal ≤ 1)", "tab:red", "-"),
+             ("ratio_rest_pose_to_bare", "rest pose / bare FK kernel (goal ≤ 1.5)", "tab:brown", "--"),
+             ("ratio_ik_to_bare_two_bone", "IK / bare two-bone kernel (goal ≤ 1.5)", "tab:green", "--"),
+             ("ratio_pose_instances_to_bare_capsule_write", "pose + instances / bare capsule write (goal ≤ 1.5)",
+              "tab:purple", "--")]
+    draw_lines(ax, points, lines)
+    for goal, style in ((1.0, "-"), (1.5, "--"), (3.0, ":")):
+        ax.axhline(goal, color="gray", linestyle=style, linewidth=1)
+    log_log(ax, "ratio (same run, same device and camera)")
+    ax.set_title("The product against its bare references\n" + subtitle(doc), fontsize=10)
+    return finish(fig, ax, folder, "ratios.png")
+
+
+def plot_capture(doc, folder):
+    runs = doc.get("capture") or []
+    if not runs:
+        return None
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    labels = [f'{r["frames"]} frames' for r in runs]
+    xs = range(len(runs))
+    ax.bar([x - 0.2 for x in xs], [r["render_alone_frames_per_second"] for r in runs], 0.4, label="render alone",
+           color="tab:gray")
+    ax.bar([x + 0.2 for x in xs], [r["capture_frames_per_second"] for r in runs], 0.4,
+           label="render + PNG files", color="tab:blue")
+    for x, r in zip(xs, runs):
+        ax.text(x + 0.2, r["capture_frames_per_second"], f'{r["capture_to_render_ratio"]:.2f}×', ha="center",
+                va="bottom", fontsize=9)
+    ax.set_xticks(list(xs), labels)
+    ax.set_ylabel("frames per second")
+    r = runs[0]
+    ax.set_title(f'Offscreen capture, {r["characters"]} characters at {r["width"]}×{r["height"]} (goal ≥ 0.8×)\n'
+                 + subtitle(doc), fontsize=10)
+    return finish(fig, ax, folder, "capture.png")
+
+
 def main(argv):
     if len(argv) != 2:
         print(__doc__.strip(), file=sys.stderr)
@@ -129,7 +183,8 @@ def main(argv):
     except (OSError, ValueError, KeyError) as e:
         print(f"plot_bench.py: {folder}/results.json: {e}", file=sys.stderr)
         return 2
-    for path in (plot_counts(doc, folder), plot_cpu(doc, folder), plot_joints(doc, folder)):
+    for path in (plot_counts(doc, folder), plot_cpu(doc, folder), plot_joints(doc, folder), plot_ratios(doc, folder),
+                 plot_capture(doc, folder)):
         if path:
             print(f"wrote {path}")
     return 0

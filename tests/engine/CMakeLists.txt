@@ -1,4 +1,5 @@
 add_executable(crowd_engine_tests
+  bench_baselines_test.cpp
   camera_test.cpp
   crowd_outcome_parity_test.cpp
   crowd_parity_test.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <initializer_list>
 #include <stdexcept>
@@ -213,7 +214,31 @@ void CrowdRenderer::create_pipelines() {
   const VkDescriptorSetLayout set_layout = set_layout_.get();
   pipeline_layout_ = create_pipeline_layout(context_, std::span(&set_layout, 1), 0, "crowd.pipeline_layout");
 
-  pose_pipeline_ = create_compute_pipeline(context_, "crowd_pose.comp", pipeline_layout_.get(), "crowd.pose");
+  // The pass is specialised for what the crowd's kinds use (crowd_pose.comp, ik.glsl).
+  struct {
+    std::uint32_t chain_bones = 1;
+    VkBool32 fabrik = VK_FALSE, drop = VK_FALSE, rotations = VK_FALSE, meshes = VK_FALSE;
+  } uses;
+  for (const auto& kind : data_.kinds) {
+    uses.chain_bones = std::max({uses.chain_bones, kind.chains.y, kind.chains.w});
+    for (std::uint32_t d = 0; d < kind.joints.z; ++d) {
+      if ((d == 0 ? kind.drive_info.x : kind.drive_info.y) != 0u) uses.fabrik = VK_TRUE;
+      if ((d == 0 ? kind.reach_mode.x : kind.reach_mode.y) == 1u) uses.drop = VK_TRUE;
+    }
+    if (kind.drive_info.z >= 2u) uses.rotations = VK_TRUE;
+    if (kind.mesh.x != 0u) uses.meshes = VK_TRUE;
+  }
+  const std::array<VkSpecializationMapEntry, 5> entries{{
+      {CROWD_SPEC_CHAIN_BONES, offsetof(decltype(uses), chain_bones), sizeof(std::uint32_t)},
+      {CROWD_SPEC_FABRIK, offsetof(decltype(uses), fabrik), sizeof(VkBool32)},
+      {CROWD_SPEC_DROP, offsetof(decltype(uses), drop), sizeof(VkBool32)},
+      {CROWD_SPEC_ROTATIONS, offsetof(decltype(uses), rotations), sizeof(VkBool32)},
+      {CROWD_SPEC_MESHES, offsetof(decltype(uses), meshes), sizeof(VkBool32)},
+  }};
+  const VkSpecializationInfo specialization{static_cast<std::uint32_t>(entries.size()), entries.data(), sizeof(uses),
+                                            &uses};
+  pose_pipeline_ =
+      create_compute_pipeline(context_, "crowd_pose.comp", pipeline_layout_.get(), "crowd.pose", &specialization);
   ground_pipeline_ = create_graphics_pipeline(
       context_, RenderTarget::pipeline_desc("ground.vert", "ground.frag", pipeline_layout_.get()), "crowd.ground");
   capsule_pipeline_ = create_graphics_pipeline(

@@ -24,6 +24,15 @@
 
 layout(local_size_x = CROWD_POSE_GROUP_SIZE) in;
 
+// What the crowd's kinds use, fixed when the pipeline is created (engine/crowd_renderer.cpp): a
+// path no character takes is compiled out. On lavapipe every invocation pays for the whole
+// shader's size, taken or not (measured: 10,000 humanoids 17.3 ms with every path, about 15 ms
+// without the FABRIK, drop, rotation and mesh paths they never take).
+layout(constant_id = CROWD_SPEC_FABRIK) const bool kAnyFabrik = true;
+layout(constant_id = CROWD_SPEC_DROP) const bool kAnyDrop = true;
+layout(constant_id = CROWD_SPEC_ROTATIONS) const bool kAnyRotations = true;
+layout(constant_id = CROWD_SPEC_MESHES) const bool kAnyMesh = true;
+
 // The pose is built in the world-joint buffer itself (character frame first, world last), not in
 // private arrays: llvmpipe turns a dynamically indexed private array into a chain of selects over
 // every element, which made a 64-joint pose array cost more than the whole rest of the pass.
@@ -115,7 +124,7 @@ void main() {
 
     // 1. Rest pose (character frame), identity rotations.
     base = character.first_joint;
-    rotations = kind.drive_info.z >= 2u;  // see KindGpu: some joint hangs off a chain joint
+    rotations = kAnyRotations && kind.drive_info.z >= 2u;  // see KindGpu: some joint hangs off a chain joint
     for (uint j = 0u; j < joint_count; ++j) {
       SkeletonJoint joint = skeleton[first + j];
       vec3 offset = joint.rest_offset * bone_scales.values[base + j];
@@ -160,7 +169,7 @@ void main() {
       uint mapping_case;
       vec3 local_target = map_curve_point(mapping, curve_point, mapping_case);
       bool clamped = false, dropped = false;
-      if ((d == 0u ? kind.reach_mode.x : kind.reach_mode.y) == 1u)
+      if (kAnyDrop && (d == 0u ? kind.reach_mode.x : kind.reach_mode.y) == 1u)
         local_target = drop_unreachable(mapping, drive.reach, drive.reach_axis.xyz, curve_time, local_target, dropped, clamped);
       else
         clamped = clamp_to_reach(local_target, drive.reach, drive.reach_axis.xyz);
@@ -171,7 +180,8 @@ void main() {
       ik.error = 0.0;
       ik.iterations = 0u;
       if (stage_limit != 2u)
-        ik = solver == 0u ? solve_two_bone(target, kind.pole[d].xyz) : solve_fabrik(target, motion.ik.x, uint(motion.ik.y));
+        ik = !kAnyFabrik || solver == 0u ? solve_two_bone(target, kind.pole[d].xyz)
+                                         : solve_fabrik(target, motion.ik.x, uint(motion.ik.y));
       if (rotations) chain_rotations();
       for (uint i = 0u; i <= chain_bones; ++i) {
         uint j = chain_joints[chain_first + i];
@@ -228,7 +238,7 @@ void main() {
     float pixels = radius / distance * frame.camera_position.w;
     distant = visible && pixels < frame.time.z;
     coarse = visible && !distant && pixels < frame.time.y;
-    skinned = visible && !distant && !coarse && kind.mesh.x != 0u && pixels >= frame.time.w;
+    skinned = kAnyMesh && visible && !distant && !coarse && kind.mesh.x != 0u && pixels >= frame.time.w;
     bones = !visible ? 0u : distant ? 1u : coarse ? kind.joints.w : skinned ? 0u : joint_count - 1u;
   }
 

@@ -12,11 +12,16 @@
 #define CROWD_IK_LIMITED 2u
 #define CROWD_IK_ITERATION_CAP 3u
 
-vec3 chain_p[CROWD_MAX_CHAIN_BONES + 1];        // joints, root to effector (character frame)
-float chain_length[CROWD_MAX_CHAIN_BONES];
-vec3 chain_rest[CROWD_MAX_CHAIN_BONES];         // bone i's unit rest direction in G_{i-1}
-JointLimitGpu chain_limit[CROWD_MAX_CHAIN_BONES];
-vec4 chain_global[CROWD_MAX_CHAIN_BONES + 1];   // G_i after chain_rotations()
+// The longest driven chain of the crowd's kinds (≤ CROWD_MAX_CHAIN_BONES), set when the pipeline is
+// created (CROWD_SPEC_CHAIN_BONES): the private arrays below are sized by it, and on lavapipe
+// every invocation pays for their size whether it uses them or not (measured: sized for 16 bones,
+// a 10,000-humanoid pass took 26 ms; for their 2 bones, 18 ms).
+layout(constant_id = CROWD_SPEC_CHAIN_BONES) const uint kChainBones = CROWD_MAX_CHAIN_BONES;
+vec3 chain_p[kChainBones + 1u];        // joints, root to effector (character frame)
+float chain_length[kChainBones];
+vec3 chain_rest[kChainBones];         // bone i's unit rest direction in G_{i-1}
+JointLimitGpu chain_limit[kChainBones];
+vec4 chain_global[kChainBones + 1u];   // G_i after chain_rotations()
 uint chain_bones;
 bool chain_has_limits;
 

@@ -28,6 +28,13 @@ using uint = std::uint32_t;
 // Per-skeleton limits of the GPU crowd (private arrays of crowd_pose.comp).
 #define CROWD_MAX_JOINTS 64
 #define CROWD_MAX_CHAIN_BONES 16
+// Specialisation constant ids of crowd_pose.comp: the longest driven chain, and whether any kind
+// uses FABRIK, the drop reach mode, rotation tracking, a skinned mesh.
+#define CROWD_SPEC_CHAIN_BONES 0
+#define CROWD_SPEC_FABRIK 1
+#define CROWD_SPEC_DROP 2
+#define CROWD_SPEC_ROTATIONS 3
+#define CROWD_SPEC_MESHES 4
 #define CROWD_MAX_DRIVES 2  // a driven chain and its mirror
 
 // Descriptor bindings of the crowd frame (set 0); shared by compute and graphics pipelines. The

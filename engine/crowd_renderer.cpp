@@ -87,7 +87,11 @@ CrowdRenderer::CrowdRenderer(Context& context, const retarget::Scene& scene,
     : context_(context), scene_(scene), options_(options), motion_(scene), camera_(scene.camera),
       characters_(characters) {
   character_count_ = static_cast<std::uint32_t>(characters.size());
-  group_count_ = std::max<std::uint32_t>(1, (character_count_ + CROWD_POSE_GROUP_SIZE - 1) / CROWD_POSE_GROUP_SIZE);
+  // Blocks of CROWD_POSE_GROUP_SIZE characters, a whole number of them per work group (each
+  // invocation poses CROWD_POSE_CHARACTERS_PER_INVOCATION characters, one per block).
+  constexpr std::uint32_t kBlocksPerGroup = CROWD_POSE_CHARACTERS_PER_INVOCATION;
+  const std::uint32_t blocks = std::max<std::uint32_t>(1, (character_count_ + CROWD_POSE_GROUP_SIZE - 1) / CROWD_POSE_GROUP_SIZE);
+  group_count_ = (blocks + kBlocksPerGroup - 1) / kBlocksPerGroup * kBlocksPerGroup;
   // The statistics are reduced per subgroup (one partial per subgroup of every work group), and
   // each subgroup reserves its capsules with one atomic.
   VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
@@ -336,7 +340,7 @@ void CrowdRenderer::record_compute(VkCommandBuffer cmd) {
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout_.get(), 0, 1, &descriptor_set_, 0,
                           nullptr);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pose_pipeline_.get());
-  vkCmdDispatch(cmd, group_count_, 1, 1);
+  vkCmdDispatch(cmd, group_count_ / CROWD_POSE_CHARACTERS_PER_INVOCATION, 1, 1);
 }
 
 void CrowdRenderer::record(VkCommandBuffer cmd, std::uint32_t slot, bool copy_to_host) {

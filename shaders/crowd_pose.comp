@@ -1,5 +1,5 @@
 #version 460
-// The crowd frame's compute pass, one invocation per character (paper II.B steps 4–7 and II.B.3
+// The crowd frame's compute pass, one invocation per CROWD_POSE_CHARACTERS_PER_INVOCATION characters (paper II.B steps 4–7 and II.B.3
 // on the GPU; the CPU reference is retarget/crowd_motion.h):
 //   1. rest pose of the character's kind with its bone scales (character frame);
 //   2. per driven chain: sample the ONE stored curve at the character's time, map it through
@@ -87,8 +87,7 @@ JointLimitGpu joint_limit(uint joint) {
 // Below the largest float: a value at or past it is infinite, or became so on the way.
 const float kFiniteBound = 3.0e38;
 
-void main() {
-  uint c = gl_GlobalInvocationID.x;
+void pose_character(uint c, uint partial) {
   bool in_crowd = c < frame.counts.x;
   // `crowd bench` times the passes by stopping after one (FrameUniforms::counts.z): 1 after the
   // rest pose, 2 after sampling and mapping the curve, 3 after the IK; 0 runs everything.
@@ -322,8 +321,16 @@ void main() {
   float broken_count = subgroupAdd(broken ? 1.0 : 0.0);
   uint first_broken = subgroupMin(broken ? c : 0xffffffffu);
   if (subgroupElect()) {
-    uint partial = gl_WorkGroupID.x * gl_NumSubgroups + gl_SubgroupID;
     stats[partial].values = vec4(sums.x, largest, sums.z, sums.w);
     stats[partial].counts = vec4(counts.xy, broken_count, first_broken == 0xffffffffu ? -1.0 : float(first_broken));
+  }
+}
+
+// Character blocks one after the other; a block's subgroups write the statistics partials they
+// would write as work groups of their own, so the host's sum is the same in the same order.
+void main() {
+  for (uint k = 0u; k < CROWD_POSE_CHARACTERS_PER_INVOCATION; ++k) {
+    uint block = gl_WorkGroupID.x * CROWD_POSE_CHARACTERS_PER_INVOCATION + k;
+    pose_character(block * CROWD_POSE_GROUP_SIZE + gl_LocalInvocationID.x, block * gl_NumSubgroups + gl_SubgroupID);
   }
 }

@@ -19,17 +19,24 @@ namespace {
 // detail draws them as one capsule.
 constexpr float kCollinearCosine = 0.94f;  // about 20°
 
+// The GPU reports IkStatus by its value (DriveResultGpu::status).
+static_assert(static_cast<std::uint32_t>(retarget::IkStatus::Reached) == CROWD_IK_REACHED &&
+                  static_cast<std::uint32_t>(retarget::IkStatus::OutOfReach) == CROWD_IK_OUT_OF_REACH &&
+                  static_cast<std::uint32_t>(retarget::IkStatus::Limited) == CROWD_IK_LIMITED &&
+                  static_cast<std::uint32_t>(retarget::IkStatus::IterationCap) == CROWD_IK_ITERATION_CAP,
+              "IkStatus and the CROWD_IK_* codes of shaders/shared/gpu_types.h must agree");
+
 std::uint32_t pack_color(glm::vec3 linear_rgb) {
   return glm::packUnorm4x8(glm::vec4(glm::clamp(linear_rgb, 0.0f, 1.0f), 1.0f));
 }
 
 std::uint32_t limit_kind(retarget::LimitKind kind) {
   switch (kind) {
-    case retarget::LimitKind::Hinge: return 1;
-    case retarget::LimitKind::Cone: return 2;
+    case retarget::LimitKind::Hinge: return CROWD_LIMIT_HINGE;
+    case retarget::LimitKind::Cone: return CROWD_LIMIT_CONE;
     case retarget::LimitKind::None: break;
   }
-  return 0;
+  return CROWD_LIMIT_NONE;
 }
 
 gpu::SurfaceGpu pack_surface(const retarget::MotionSurface& s) {
@@ -184,8 +191,8 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
                             retarget::solves_two_bone(retarget::make_chain_rig(skeleton, chain).view());
       g.chains[2 * d] = chain_first;
       g.chains[2 * d + 1] = static_cast<std::uint32_t>(bones);
-      g.drive_info[d] = two_bone ? 0u : 1u;
-      g.drive_info[2 + d] = drives[static_cast<std::size_t>(d)].mirrored ? 1u : 0u;
+      g.drive_info[d] = two_bone ? CROWD_SOLVER_TWO_BONE : CROWD_SOLVER_FABRIK;
+      g.drive_info[2 + d] = drives[static_cast<std::size_t>(d)].mirrored ? CROWD_DRIVE_MIRRORED : 0u;
       g.pole[d] = glm::vec4(chain.pole.value_or(glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f);
       if (scene.motion.enabled) {
         // The curve meshed with this kind's target cells (retarget/target_surface.h).
@@ -194,7 +201,7 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
         g.source_grid[d] = pack_grid(grid);
         g.grid_cells[2 * d] = static_cast<std::uint32_t>(grid.columns);
         g.grid_cells[2 * d + 1] = static_cast<std::uint32_t>(grid.rows);
-        g.reach_mode[d] = kind.target.reach == retarget::ReachMode::Drop ? 1u : 0u;
+        g.reach_mode[d] = kind.target.reach == retarget::ReachMode::Drop ? CROWD_REACH_DROP : CROWD_REACH_CLAMP;
       }
     }
     // Does any joint hang off a driven chain's joint without being the chain's next joint? Then
@@ -203,14 +210,15 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
       const auto& chain = skeleton.chains[static_cast<std::size_t>(drive.chain)].joints;
       for (std::size_t j = 1; j < skeleton.joints.size(); ++j) {
         const auto at = std::find(chain.begin(), chain.end(), skeleton.joints[j].parent);
-        if (at != chain.end() && (at + 1 == chain.end() || *(at + 1) != static_cast<int>(j))) g.drive_info.z |= 2u;
+        if (at != chain.end() && (at + 1 == chain.end() || *(at + 1) != static_cast<int>(j)))
+          g.drive_info.z |= CROWD_KIND_TRACKS_ROTATIONS;
       }
     }
     // A kind with a skinned mesh draws it for near characters (engine/skinned_meshes.h): its
     // vertices follow every joint's rotation, so the pass tracks them all.
     if (has_skinned_mesh(kind)) {
       g.mesh.x = ++mesh_kinds;
-      g.drive_info.z |= 2u;
+      g.drive_info.z |= CROWD_KIND_TRACKS_ROTATIONS;
     }
     data.kinds.push_back(g);
   }
@@ -226,7 +234,9 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
     m.source[0] = pack_surface(curve.surface);
     m.source[1] = pack_surface(motion.curve(true).surface);
     const retarget::PlaybackMode mode = retarget::resolved_playback(curve, scene.motion.playback);
-    const std::uint32_t playback = mode == retarget::PlaybackMode::Loop ? 1u : mode == retarget::PlaybackMode::PingPong ? 2u : 3u;
+    const std::uint32_t playback = mode == retarget::PlaybackMode::Loop       ? CROWD_PLAYBACK_LOOP
+                                   : mode == retarget::PlaybackMode::PingPong ? CROWD_PLAYBACK_PING_PONG
+                                                                              : CROWD_PLAYBACK_CLAMP;
     m.curve_info = glm::uvec4(curve.vertices.size(), playback, 0u, 0u);
     m.timing = glm::vec4(curve.vertices.front().time, retarget::playback_length(curve), curve.closed ? 1.0f : 0.0f,
                          curve.period);

@@ -226,10 +226,10 @@ void CrowdRenderer::create_pipelines() {
   for (const auto& kind : data_.kinds) {
     uses.chain_bones = std::max({uses.chain_bones, kind.chains.y, kind.chains.w});
     for (std::uint32_t d = 0; d < kind.joints.z; ++d) {
-      if ((d == 0 ? kind.drive_info.x : kind.drive_info.y) != 0u) uses.fabrik = VK_TRUE;
-      if ((d == 0 ? kind.reach_mode.x : kind.reach_mode.y) == 1u) uses.drop = VK_TRUE;
+      if ((d == 0 ? kind.drive_info.x : kind.drive_info.y) == CROWD_SOLVER_FABRIK) uses.fabrik = VK_TRUE;
+      if ((d == 0 ? kind.reach_mode.x : kind.reach_mode.y) == CROWD_REACH_DROP) uses.drop = VK_TRUE;
     }
-    if (kind.drive_info.z >= 2u) uses.rotations = VK_TRUE;
+    if ((kind.drive_info.z & CROWD_KIND_TRACKS_ROTATIONS) != 0u) uses.rotations = VK_TRUE;
     if (kind.mesh.x != 0u) uses.meshes = VK_TRUE;
   }
   const std::array<VkSpecializationMapEntry, 5> entries{{
@@ -417,7 +417,7 @@ std::uint64_t CrowdRenderer::device_bytes() const {
 }
 
 bool CrowdRenderer::tracks_rotations() const {
-  return std::any_of(data_.kinds.begin(), data_.kinds.end(), [](const gpu::KindGpu& k) { return (k.drive_info.z & 2u) != 0u; });
+  return std::any_of(data_.kinds.begin(), data_.kinds.end(), [](const gpu::KindGpu& k) { return (k.drive_info.z & CROWD_KIND_TRACKS_ROTATIONS) != 0u; });
 }
 
 std::vector<glm::quat> CrowdRenderer::read_joint_rotations() const {

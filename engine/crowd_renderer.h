@@ -39,10 +39,10 @@ struct CrowdRendererOptions {
 
 // Where time_compute stops the compute pass (FrameUniforms::counts.z).
 enum ComputeStage : std::uint32_t {
-  kStageRestPose = 1,  // load the character, pose its rest skeleton
-  kStageMapping = 2,   // + sample the curve, grid-map it, clamp to reach
-  kStageIk = 3,        // + solve the chains
-  kStageFull = 0,      // + forward kinematics, culling, level of detail, bone instances
+  kStageRestPose = CROWD_STAGE_REST_POSE,  // load the character, pose its rest skeleton
+  kStageMapping = CROWD_STAGE_MAPPING,     // + sample the curve, grid-map it, clamp to reach
+  kStageIk = CROWD_STAGE_IK,               // + solve the chains
+  kStageFull = CROWD_STAGE_FULL,           // + forward kinematics, culling, level of detail, bone instances
 };
 
 struct FrameResult {

@@ -18,13 +18,11 @@
 #include "retarget/crowd.h"
 #include "retarget/crowd_motion.h"
 #include "retarget/scene.h"
+#include "shaders/shared/gpu_types.h"
 
 namespace crowd::engine {
 
-struct LineVertex {
-  glm::vec4 position;  // world, w unused
-  glm::vec4 color;     // linear RGB
-};
+using gpu::LineVertex;  // shaders/shared/gpu_types.h
 
 // The overlay line list (pairs of vertices) for `scene`'s selected characters.
 std::vector<LineVertex> overlay_line_vertices(const retarget::Scene& scene, const retarget::CrowdMotion& motion,

@@ -89,8 +89,7 @@ const float kFiniteBound = 3.0e38;
 
 void pose_character(uint c, uint partial) {
   bool in_crowd = c < frame.counts.x;
-  // `crowd bench` times the passes by stopping after one (FrameUniforms::counts.z): 1 after the
-  // rest pose, 2 after sampling and mapping the curve, 3 after the IK; 0 runs everything.
+  // `crowd bench` times the passes by stopping after one (FrameUniforms::counts.z, CROWD_STAGE_*).
   uint stage_limit = frame.counts.z;
   vec4 my_stats = vec4(0.0);
   vec4 my_counts = vec4(0.0);
@@ -123,7 +122,7 @@ void pose_character(uint c, uint partial) {
 
     // 1. Rest pose (character frame), identity rotations.
     base = character.first_joint;
-    rotations = kAnyRotations && kind.drive_info.z >= 2u;  // see KindGpu: some joint hangs off a chain joint
+    rotations = kAnyRotations && (kind.drive_info.z & CROWD_KIND_TRACKS_ROTATIONS) != 0u;  // see KindGpu: some joint hangs off a chain joint
     for (uint j = 0u; j < joint_count; ++j) {
       SkeletonJoint joint = skeleton[first + j];
       vec3 offset = joint.rest_offset * bone_scales.values[base + j];
@@ -134,14 +133,14 @@ void pose_character(uint c, uint partial) {
 
     // 2. The driven chains. They share the character's point of the curve (the mirror chain
     // takes it mirrored).
-    bool driven = kind.joints.z > 0u && frame.counts.y != 0u && stage_limit != 1u;
+    bool driven = kind.joints.z > 0u && frame.counts.y != 0u && stage_limit != CROWD_STAGE_REST_POSE;
     float curve_time = frame.time.x * character.speed + character.phase;
     vec3 curve_point = driven ? sample_curve(curve_time) : vec3(0.0);
     for (uint d = 0u; d < kind.joints.z && driven; ++d) {
       uint chain_first = d == 0u ? kind.chains.x : kind.chains.z;
       chain_bones = d == 0u ? kind.chains.y : kind.chains.w;
       uint solver = d == 0u ? kind.drive_info.x : kind.drive_info.y;
-      uint mirrored = ((d == 0u ? kind.drive_info.z : kind.drive_info.w) & 1u);
+      uint mirrored = ((d == 0u ? kind.drive_info.z : kind.drive_info.w) & CROWD_DRIVE_MIRRORED);
       DriveGpu drive = drive_array.drives[character.first_drive + d];
 
       chain_has_limits = false;
@@ -168,7 +167,7 @@ void pose_character(uint c, uint partial) {
       uint mapping_case;
       vec3 local_target = map_curve_point(mapping, curve_point, mapping_case);
       bool clamped = false, dropped = false;
-      if (kAnyDrop && (d == 0u ? kind.reach_mode.x : kind.reach_mode.y) == 1u)
+      if (kAnyDrop && (d == 0u ? kind.reach_mode.x : kind.reach_mode.y) == CROWD_REACH_DROP)
         local_target = drop_unreachable(mapping, drive.reach, drive.reach_axis.xyz, curve_time, local_target, dropped, clamped);
       else
         clamped = clamp_to_reach(local_target, drive.reach, drive.reach_axis.xyz);
@@ -178,8 +177,8 @@ void pose_character(uint c, uint partial) {
       ik.status = 0u;
       ik.error = 0.0;
       ik.iterations = 0u;
-      if (stage_limit != 2u)
-        ik = !kAnyFabrik || solver == 0u ? solve_two_bone(target, kind.pole[d].xyz)
+      if (stage_limit != CROWD_STAGE_MAPPING)
+        ik = !kAnyFabrik || solver == CROWD_SOLVER_TWO_BONE ? solve_two_bone(target, kind.pole[d].xyz)
                                          : solve_fabrik(target, motion.ik.x, uint(motion.ik.y));
       if (rotations) chain_rotations();
       for (uint i = 0u; i <= chain_bones; ++i) {
@@ -204,7 +203,7 @@ void pose_character(uint c, uint partial) {
       my_counts += vec4(dropped ? 1.0 : 0.0, ik.error > motion.ik.x ? 1.0 : 0.0, 0.0, 0.0);
     }
 
-    if (stage_limit != 0u) in_crowd = false;  // timing a partial frame: nothing is drawn
+    if (stage_limit != CROWD_STAGE_FULL) in_crowd = false;  // timing a partial frame: nothing is drawn
   }
   if (in_crowd) {
     // 3. Forward kinematics around the solved chains (only where a joint hangs off a chain

@@ -4,10 +4,6 @@
 #extension GL_GOOGLE_include_directive : require
 #include "include/crowd_bindings.glsl"
 
-struct LineVertex {
-  vec4 position;  // world, w unused
-  vec4 color;     // linear RGB, a unused
-};
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer LineArray { LineVertex vertices[]; };
 layout(push_constant) uniform Push { uvec2 address; } push;
 

@@ -6,11 +6,7 @@
 #ifndef CROWD_IK_GLSL
 #define CROWD_IK_GLSL
 #include "joint_limits.glsl"
-
-#define CROWD_IK_REACHED 0u
-#define CROWD_IK_OUT_OF_REACH 1u
-#define CROWD_IK_LIMITED 2u
-#define CROWD_IK_ITERATION_CAP 3u
+#include "shared/gpu_types.h"  // the CROWD_* codes
 
 // The longest driven chain of the crowd's kinds (≤ CROWD_MAX_CHAIN_BONES), set when the pipeline is
 // created (CROWD_SPEC_CHAIN_BONES): the private arrays below are sized by it, and on lavapipe

@@ -2,10 +2,7 @@
 #ifndef CROWD_JOINT_LIMITS_GLSL
 #define CROWD_JOINT_LIMITS_GLSL
 #include "direction_math.glsl"
-
-#define CROWD_LIMIT_NONE 0u
-#define CROWD_LIMIT_HINGE 1u
-#define CROWD_LIMIT_CONE 2u
+#include "shared/gpu_types.h"  // the CROWD_* codes
 
 const float kLimitSlack = 1e-5;
 const float kPi = 3.14159265358979;

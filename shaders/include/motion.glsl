@@ -4,10 +4,7 @@
 #ifndef CROWD_MOTION_GLSL
 #define CROWD_MOTION_GLSL
 #include "direction_math.glsl"
-
-#define CROWD_PLAYBACK_LOOP 1u
-#define CROWD_PLAYBACK_PING_PONG 2u
-#define CROWD_PLAYBACK_CLAMP 3u
+#include "shared/gpu_types.h"  // the CROWD_* codes
 
 vec3 curve_at_local_time(float local_time) {
   uint count = motion.curve_info.x;

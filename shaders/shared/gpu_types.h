@@ -41,6 +41,36 @@ using uint = std::uint32_t;
 #define CROWD_SPEC_MESHES 4
 #define CROWD_MAX_DRIVES 2  // a driven chain and its mirror
 
+// Codes that cross the CPU-GPU boundary, defined once here for both sides.
+// Chain solvers (KindGpu::drive_info.xy; retarget::ChainSolver resolved per kind).
+#define CROWD_SOLVER_TWO_BONE 0u
+#define CROWD_SOLVER_FABRIK 1u
+// Reach modes (KindGpu::reach_mode.xy; retarget::ReachMode).
+#define CROWD_REACH_CLAMP 0u
+#define CROWD_REACH_DROP 1u
+// Playback modes (MotionUniforms::curve_info.y; retarget::PlaybackMode with auto resolved).
+#define CROWD_PLAYBACK_LOOP 1u
+#define CROWD_PLAYBACK_PING_PONG 2u
+#define CROWD_PLAYBACK_CLAMP 3u
+// Joint limit kinds (SkeletonJoint::limit_kind; retarget::LimitKind).
+#define CROWD_LIMIT_NONE 0u
+#define CROWD_LIMIT_HINGE 1u
+#define CROWD_LIMIT_CONE 2u
+// IK outcomes (DriveResultGpu::status; retarget::IkStatus, in its order).
+#define CROWD_IK_REACHED 0u
+#define CROWD_IK_OUT_OF_REACH 1u
+#define CROWD_IK_LIMITED 2u
+#define CROWD_IK_ITERATION_CAP 3u
+// KindGpu::drive_info.zw: bit 0, the drive is mirrored; drive_info.z bit 1, the pass tracks
+// rotations (a joint hangs off a chain joint without being in the chain, or a skinned mesh).
+#define CROWD_DRIVE_MIRRORED 1u
+#define CROWD_KIND_TRACKS_ROTATIONS 2u
+// Where `crowd bench` stops the compute pass to time its stages (FrameUniforms::counts.z).
+#define CROWD_STAGE_FULL 0u       // everything
+#define CROWD_STAGE_REST_POSE 1u  // load the character, pose its rest skeleton
+#define CROWD_STAGE_MAPPING 2u    // + sample the curve, grid-map it, clamp to reach
+#define CROWD_STAGE_IK 3u         // + solve the chains
+
 // Descriptor bindings of the crowd frame (set 0); shared by compute and graphics pipelines. The
 // per-character arrays, which grow with the crowd, are reached through buffer device addresses
 // instead (FrameUniforms::addresses), so no single binding's range (128 MiB on lavapipe) caps
@@ -71,7 +101,8 @@ struct FrameUniforms {
                                       // of projected bounding radius) below which a character is
                                       // drawn coarse (its LOD bones), distant (one capsule); w: at
                                       // or above which a mesh kind's character is skinned
-  CROWD_ALIGN16 uvec4 counts;         // x characters, y motion on (0/1), z unused, w bones per draw instance
+  CROWD_ALIGN16 uvec4 counts;         // x characters, y motion on (0/1), z the stage the pass stops
+                                      // after (CROWD_STAGE_*), w bones per draw instance
   // 64-bit device addresses as (low, high) pairs: [0] characters, bone scales; [1] drives,
   // world joints; [2] drive results, capsules; [3] joint rotations, skinned-mesh draw arguments
   // (MeshDrawArgs per mesh kind); [4] skinned-mesh instances (a character index per drawn
@@ -268,6 +299,12 @@ struct MeshDrawArgs {
 };
 
 #define CROWD_MESH_DRAW_ARGS_SHADOW_OFFSET 20
+
+// One vertex of the overlay line list (engine/overlay_lines.h), two per segment.
+struct LineVertex {
+  CROWD_ALIGN16 vec4 position;  // world, w unused
+  CROWD_ALIGN16 vec4 color;     // linear RGB, a unused
+};
 
 #ifdef __cplusplus
 }  // namespace crowd::gpu

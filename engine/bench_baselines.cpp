@@ -173,7 +173,7 @@ BenchBaselines::BenchBaselines(const Context& context, const retarget::Scene& sc
   fill_view_and_light(uniforms, scene, scene.camera, extent);
   uniforms.counts = glm::uvec4(characters_, 0u, 0u, kCapsulesPerDrawInstance);
   const VkDeviceAddress address = capsules_.address();
-  uniforms.addresses[2] = glm::uvec4(0u, 0u, static_cast<std::uint32_t>(address), static_cast<std::uint32_t>(address >> 32));
+  uniforms.addresses.capsules = glm::uvec2(static_cast<std::uint32_t>(address), static_cast<std::uint32_t>(address >> 32));
   frame_buffer_ = Buffer(context, sizeof(uniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::DeviceLocal,
                          "baseline.frame");
   upload(context, frame_buffer_, std::as_bytes(std::span(&uniforms, 1)));

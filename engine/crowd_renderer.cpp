@@ -303,15 +303,18 @@ void CrowdRenderer::write_frame_uniforms(float seconds, std::uint32_t stage) {
   const auto split = [](VkDeviceAddress a) {
     return glm::uvec2(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(a >> 32));
   };
-  const auto pair = [&](const Buffer& x, const Buffer& y) {
-    return glm::uvec4(split(x.address()), split(y.address()));
-  };
-  u.addresses[0] = pair(character_buffer_, bone_scale_buffer_);
-  u.addresses[1] = pair(drive_buffer_, joints_world_buffer_);
-  u.addresses[2] = pair(drive_result_buffer_, capsule_buffer_);
-  u.addresses[3] = glm::uvec4(split(joint_rotation_buffer_.address()), split(meshes_->draw_args_address()));
-  u.addresses[4] = glm::uvec4(split(meshes_->instances_address()), split(meshes_->vertices_address()));
-  u.addresses[5] = glm::uvec4(split(meshes_->joints_address()), split(meshes_->joints_address()));
+  gpu::BufferAddresses& a = u.addresses;
+  a.characters = split(character_buffer_.address());
+  a.bone_scales = split(bone_scale_buffer_.address());
+  a.drives = split(drive_buffer_.address());
+  a.joints_world = split(joints_world_buffer_.address());
+  a.drive_results = split(drive_result_buffer_.address());
+  a.capsules = split(capsule_buffer_.address());
+  a.joint_rotations = split(joint_rotation_buffer_.address());
+  a.mesh_draw_args = split(meshes_->draw_args_address());
+  a.mesh_instances = split(meshes_->instances_address());
+  a.mesh_vertices = split(meshes_->vertices_address());
+  a.mesh_joints = split(meshes_->joints_address());
 }
 
 void CrowdRenderer::record_compute(VkCommandBuffer cmd) {

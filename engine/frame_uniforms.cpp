@@ -26,7 +26,7 @@ void fill_view_and_light(gpu::FrameUniforms& u, const retarget::Scene& scene, co
   u.ground_color = glm::vec4(ground.color, ground.size);
   u.grid_color = glm::vec4(ground.grid_color, ground.grid_spacing);
   u.background = glm::vec4(scene.render.background, 0.0f);
-  u.time = glm::vec4(0.0f, scene.render.lod_pixels, scene.render.lod_distant_pixels, scene.render.lod_mesh_pixels);
+  u.lod = glm::vec4(scene.render.lod_pixels, scene.render.lod_distant_pixels, scene.render.lod_mesh_pixels, 0.0f);
 }
 
 }  // namespace crowd::engine

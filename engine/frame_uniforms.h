@@ -11,7 +11,7 @@ namespace crowd::engine {
 
 // Fills view, projection, view_projection, frustum, camera_position (w: pixels per unit of
 // tan(angle)), the light, ground and background colours and the level-of-detail thresholds
-// (time.yzw). Leaves time.x, counts and addresses to the caller.
+// (lod). Leaves time, counts and addresses to the caller.
 void fill_view_and_light(gpu::FrameUniforms& uniforms, const retarget::Scene& scene, const retarget::CameraSpec& camera,
                          VkExtent2D extent);
 

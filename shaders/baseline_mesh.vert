@@ -15,7 +15,7 @@ void main() {
   uint local = uint(gl_VertexIndex);
   uint capsule_index = uint(gl_InstanceIndex) * push.counts.x + local / 36u;
   uint corner = local % 36u;
-  CapsuleInstance capsule = CapsuleArray(frame.addresses[2].zw).capsules[capsule_index];
+  CapsuleInstance capsule = CapsuleArray(frame.addresses.capsules).capsules[capsule_index];
   // Side s of 6, triangle t of 2, vertex k of 3: (s, 0) (s+1, 0) (s+1, 1) and (s, 0) (s+1, 1) (s, 1).
   uint side = corner / 6u, k = corner % 6u;
   const uint around[6] = uint[6](0u, 1u, 1u, 0u, 1u, 0u);

@@ -26,7 +26,7 @@ void main() {
     gl_Position = vec4(0.0, 0.0, 2.0, 1.0);  // past the far plane: the whole chunk tail is clipped
     return;
   }
-  CapsuleInstance capsule = CapsuleArray(frame.addresses[2].zw).capsules[capsule_index];
+  CapsuleInstance capsule = CapsuleArray(frame.addresses.capsules).capsules[capsule_index];
   vec3 a = (frame.view * vec4(capsule.a, 1.0)).xyz;
   vec3 b = (frame.view * vec4(capsule.b, 1.0)).xyz;
   float r = max(capsule.radius, max(capsule.sphere_a, capsule.sphere_b));

@@ -103,15 +103,15 @@ void pose_character(uint c, uint partial) {
   uint first = 0u, joint_count = 0u, base = 0u, bones = 0u;
   bool visible = false, coarse = false, distant = false, skinned = false, rotations = false;
   float cy = 1.0, sy = 0.0;  // cos and sin of the character's heading
-  Vec4Array joint_rotations = Vec4Array(frame.addresses[3].xy);
-  CharacterArray character_array = CharacterArray(frame.addresses[0].xy);
-  FloatArray bone_scales = FloatArray(frame.addresses[0].zw);
-  Vec4Array joints_world = Vec4Array(frame.addresses[1].zw);
-  CapsuleArray capsule_array = CapsuleArray(frame.addresses[2].zw);
+  Vec4Array joint_rotations = Vec4Array(frame.addresses.joint_rotations);
+  CharacterArray character_array = CharacterArray(frame.addresses.characters);
+  FloatArray bone_scales = FloatArray(frame.addresses.bone_scales);
+  Vec4Array joints_world = Vec4Array(frame.addresses.joints_world);
+  CapsuleArray capsule_array = CapsuleArray(frame.addresses.capsules);
 
   if (in_crowd) {
-    DriveArray drive_array = DriveArray(frame.addresses[1].xy);
-    DriveResultArray drive_results = DriveResultArray(frame.addresses[2].xy);
+    DriveArray drive_array = DriveArray(frame.addresses.drives);
+    DriveResultArray drive_results = DriveResultArray(frame.addresses.drive_results);
 
     character = character_array.characters[c];
     kind = kinds[character.kind];
@@ -234,9 +234,9 @@ void pose_character(uint c, uint partial) {
     visible = sphere_visible(center, radius);
     float distance = max(length(center - frame.camera_position.xyz), 1e-3);
     float pixels = radius / distance * frame.camera_position.w;
-    distant = visible && pixels < frame.time.z;
-    coarse = visible && !distant && pixels < frame.time.y;
-    skinned = kAnyMesh && visible && !distant && !coarse && kind.mesh.x != 0u && pixels >= frame.time.w;
+    distant = visible && pixels < frame.lod.y;
+    coarse = visible && !distant && pixels < frame.lod.x;
+    skinned = kAnyMesh && visible && !distant && !coarse && kind.mesh.x != 0u && pixels >= frame.lod.z;
     bones = !visible ? 0u : distant ? 1u : coarse ? kind.joints.w : skinned ? 0u : joint_count - 1u;
   }
 
@@ -306,11 +306,11 @@ void pose_character(uint c, uint partial) {
   // A near skinned character joins its kind's mesh draw (and that draw's ground shadows). Few
   // characters are near, so one atomic each costs little.
   if (skinned) {
-    MeshDrawArgsArray mesh_args = MeshDrawArgsArray(frame.addresses[3].zw);
+    MeshDrawArgsArray mesh_args = MeshDrawArgsArray(frame.addresses.mesh_draw_args);
     uint m = kind.mesh.x - 1u;
     uint slot = atomicAdd(mesh_args.draws[m].instance_count, 1u);
     atomicAdd(mesh_args.draws[m].shadow_instance_count, 1u);
-    UintArray(frame.addresses[4].xy).values[mesh_args.draws[m].instance_base + slot] = c;
+    UintArray(frame.addresses.mesh_instances).values[mesh_args.draws[m].instance_base + slot] = c;
   }
 
   // 5. Statistics.

@@ -17,13 +17,13 @@ layout(location = 3) out vec3 out_world;
 vec3 rotate_y(vec3 v, float c, float s) { return vec3(c * v.x + s * v.z, v.y, -s * v.x + c * v.z); }
 
 void main() {
-  uint c = UintArray(frame.addresses[4].xy).values[mesh_push.instance_base + gl_InstanceIndex];
-  CharacterGpu character = CharacterArray(frame.addresses[0].xy).characters[c];
-  MeshVertex vertex = MeshVertexArray(frame.addresses[4].zw).vertices[gl_VertexIndex];
-  MeshJointArray mesh_joints = MeshJointArray(frame.addresses[5].xy);
-  FloatArray bone_scales = FloatArray(frame.addresses[0].zw);
-  Vec4Array joints_world = Vec4Array(frame.addresses[1].zw);
-  Vec4Array joint_rotations = Vec4Array(frame.addresses[3].xy);
+  uint c = UintArray(frame.addresses.mesh_instances).values[mesh_push.instance_base + gl_InstanceIndex];
+  CharacterGpu character = CharacterArray(frame.addresses.characters).characters[c];
+  MeshVertex vertex = MeshVertexArray(frame.addresses.mesh_vertices).vertices[gl_VertexIndex];
+  MeshJointArray mesh_joints = MeshJointArray(frame.addresses.mesh_joints);
+  FloatArray bone_scales = FloatArray(frame.addresses.bone_scales);
+  Vec4Array joints_world = Vec4Array(frame.addresses.joints_world);
+  Vec4Array joint_rotations = Vec4Array(frame.addresses.joint_rotations);
   float cy = cos(character.yaw), sy = sin(character.yaw);
 
   vec3 position = vec3(0.0), normal = vec3(0.0);

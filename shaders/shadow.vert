@@ -8,9 +8,9 @@
 layout(location = 0) out vec2 out_local;  // -1 … 1 across the quad
 
 void main() {
-  uint c = UintArray(frame.addresses[4].xy).values[mesh_push.instance_base + gl_InstanceIndex];
-  CharacterGpu character = CharacterArray(frame.addresses[0].xy).characters[c];
-  float scale = FloatArray(frame.addresses[0].zw).values[character.first_joint];
+  uint c = UintArray(frame.addresses.mesh_instances).values[mesh_push.instance_base + gl_InstanceIndex];
+  CharacterGpu character = CharacterArray(frame.addresses.characters).characters[c];
+  float scale = FloatArray(frame.addresses.bone_scales).values[character.first_joint];
   const vec2 corners[6] = vec2[](vec2(-1, -1), vec2(1, -1), vec2(-1, 1), vec2(-1, 1), vec2(1, -1), vec2(1, 1));
   vec2 corner = corners[gl_VertexIndex % 6];
   float r = mesh_push.shadow_radius * max(scale, 1e-3);

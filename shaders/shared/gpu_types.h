@@ -16,11 +16,14 @@ namespace crowd::gpu {
 using vec3 = glm::vec3;
 using vec4 = glm::vec4;
 using mat4 = glm::mat4;
+using uvec2 = glm::uvec2;
 using uvec4 = glm::uvec4;
 using uint = std::uint32_t;
 #define CROWD_ALIGN16 alignas(16)
+#define CROWD_ALIGN8 alignas(8)
 #else
 #define CROWD_ALIGN16
+#define CROWD_ALIGN8
 #endif
 
 // Work-group width of crowd_pose.comp, and the characters each invocation poses one after the
@@ -84,7 +87,25 @@ using uint = std::uint32_t;
 #define CROWD_BINDING_DRAW_ARGS 6
 #define CROWD_BINDING_STATS 7
 
-// Per-frame constants (uniform buffer). Only vec4/mat4/uvec4 members: std140 == std430 here.
+// Where the per-character arrays live: 64-bit device addresses as (low, high) pairs (a million
+// characters' arrays outgrow the 128 MiB a bound storage buffer may span on lavapipe).
+struct BufferAddresses {
+  CROWD_ALIGN8 uvec2 characters;       // CharacterGpu per character
+  CROWD_ALIGN8 uvec2 bone_scales;      // float per character joint
+  CROWD_ALIGN8 uvec2 drives;           // DriveGpu per driven chain
+  CROWD_ALIGN8 uvec2 joints_world;     // vec4 per character joint
+  CROWD_ALIGN8 uvec2 drive_results;    // DriveResultGpu per driven chain
+  CROWD_ALIGN8 uvec2 capsules;         // CapsuleInstance per drawn bone
+  CROWD_ALIGN8 uvec2 joint_rotations;  // vec4 (quaternion xyzw) per character joint, if tracked
+  CROWD_ALIGN8 uvec2 mesh_draw_args;   // MeshDrawArgs per skinned-mesh kind
+  CROWD_ALIGN8 uvec2 mesh_instances;   // uint character index per drawn skinned-mesh instance
+  CROWD_ALIGN8 uvec2 mesh_vertices;    // MeshVertex
+  CROWD_ALIGN8 uvec2 mesh_joints;      // MeshJoint per skeleton-table joint
+  CROWD_ALIGN8 uvec2 unused;
+};
+
+// Per-frame constants (uniform buffer). vec4, mat4 and uvec4 members and a struct of uvec2 pairs
+// (16-byte aligned, 16-byte multiple): std140 == std430 here.
 struct FrameUniforms {
   CROWD_ALIGN16 mat4 view;            // world -> view
   CROWD_ALIGN16 mat4 projection;      // view -> clip (Vulkan: y down, depth 0..1)
@@ -97,18 +118,14 @@ struct FrameUniforms {
   CROWD_ALIGN16 vec4 ground_color;    // linear RGB of the ground plane, w = ground half-size (m)
   CROWD_ALIGN16 vec4 grid_color;      // linear RGB of the grid lines, w = grid spacing (m)
   CROWD_ALIGN16 vec4 background;      // linear RGB the ground fades into at its edge, w unused
-  CROWD_ALIGN16 vec4 time;            // x: scene time (s); y, z: level-of-detail thresholds (pixels
-                                      // of projected bounding radius) below which a character is
-                                      // drawn coarse (its LOD bones), distant (one capsule); w: at
-                                      // or above which a mesh kind's character is skinned
+  CROWD_ALIGN16 vec4 time;            // x: scene time (s), yzw unused
+  // Level-of-detail thresholds in pixels of projected bounding radius: x, y below which a
+  // character is drawn coarse (its LOD bones), distant (one capsule); z at or above which a mesh
+  // kind's character is skinned; w unused.
+  CROWD_ALIGN16 vec4 lod;
   CROWD_ALIGN16 uvec4 counts;         // x characters, y motion on (0/1), z the stage the pass stops
                                       // after (CROWD_STAGE_*), w bones per draw instance
-  // 64-bit device addresses as (low, high) pairs: [0] characters, bone scales; [1] drives,
-  // world joints; [2] drive results, capsules; [3] joint rotations, skinned-mesh draw arguments
-  // (MeshDrawArgs per mesh kind); [4] skinned-mesh instances (a character index per drawn
-  // instance), mesh vertices (MeshVertex); [5] mesh joints (MeshJoint per skeleton-table joint),
-  // unused.
-  CROWD_ALIGN16 uvec4 addresses[6];
+  CROWD_ALIGN16 BufferAddresses addresses;
 };
 
 // A motion surface (retarget/motion_surface.h) as the GPU reads it.
@@ -310,4 +327,5 @@ struct LineVertex {
 }  // namespace crowd::gpu
 #endif
 #undef CROWD_ALIGN16
+#undef CROWD_ALIGN8
 #endif  // CROWD_SHADERS_SHARED_GPU_TYPES_H

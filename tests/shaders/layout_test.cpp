@@ -45,7 +45,17 @@ void expect_layout(const std::string& name, std::size_t cpp_size, const std::vec
 
 TEST(SharedLayout, FrameUniforms) {
   expect_layout("FrameUniforms", sizeof(crowd::gpu::FrameUniforms),
-                {CROWD_MEMBER(FrameUniforms, view), CROWD_MEMBER(FrameUniforms, projection), CROWD_MEMBER(FrameUniforms, view_projection), CROWD_MEMBER(FrameUniforms, frustum), CROWD_MEMBER(FrameUniforms, camera_position), CROWD_MEMBER(FrameUniforms, light_direction), CROWD_MEMBER(FrameUniforms, light_color), CROWD_MEMBER(FrameUniforms, sky_color), CROWD_MEMBER(FrameUniforms, ground_color), CROWD_MEMBER(FrameUniforms, grid_color), CROWD_MEMBER(FrameUniforms, background), CROWD_MEMBER(FrameUniforms, time), CROWD_MEMBER(FrameUniforms, counts), CROWD_MEMBER(FrameUniforms, addresses)});
+                {CROWD_MEMBER(FrameUniforms, view), CROWD_MEMBER(FrameUniforms, projection), CROWD_MEMBER(FrameUniforms, view_projection), CROWD_MEMBER(FrameUniforms, frustum), CROWD_MEMBER(FrameUniforms, camera_position), CROWD_MEMBER(FrameUniforms, light_direction), CROWD_MEMBER(FrameUniforms, light_color), CROWD_MEMBER(FrameUniforms, sky_color), CROWD_MEMBER(FrameUniforms, ground_color), CROWD_MEMBER(FrameUniforms, grid_color), CROWD_MEMBER(FrameUniforms, background), CROWD_MEMBER(FrameUniforms, time), CROWD_MEMBER(FrameUniforms, lod), CROWD_MEMBER(FrameUniforms, counts), CROWD_MEMBER(FrameUniforms, addresses)});
+}
+
+TEST(SharedLayout, BufferAddresses) {
+  expect_layout("BufferAddresses", sizeof(crowd::gpu::BufferAddresses),
+                {CROWD_MEMBER(BufferAddresses, characters), CROWD_MEMBER(BufferAddresses, bone_scales),
+                 CROWD_MEMBER(BufferAddresses, drives), CROWD_MEMBER(BufferAddresses, joints_world),
+                 CROWD_MEMBER(BufferAddresses, drive_results), CROWD_MEMBER(BufferAddresses, capsules),
+                 CROWD_MEMBER(BufferAddresses, joint_rotations), CROWD_MEMBER(BufferAddresses, mesh_draw_args),
+                 CROWD_MEMBER(BufferAddresses, mesh_instances), CROWD_MEMBER(BufferAddresses, mesh_vertices),
+                 CROWD_MEMBER(BufferAddresses, mesh_joints), CROWD_MEMBER(BufferAddresses, unused)});
 }
 
 TEST(SharedLayout, SurfaceGpu) {

@@ -189,19 +189,20 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
       for (const int j : chain.joints) data.chain_joints.push_back(static_cast<std::uint32_t>(j));
       const bool two_bone = scene.motion.solver == retarget::ChainSolver::Auto &&
                             retarget::solves_two_bone(retarget::make_chain_rig(skeleton, chain).view());
-      g.chains[2 * d] = chain_first;
-      g.chains[2 * d + 1] = static_cast<std::uint32_t>(bones);
-      g.drive_info[d] = two_bone ? CROWD_SOLVER_TWO_BONE : CROWD_SOLVER_FABRIK;
-      g.drive_info[2 + d] = drives[static_cast<std::size_t>(d)].mirrored ? CROWD_DRIVE_MIRRORED : 0u;
-      g.pole[d] = glm::vec4(chain.pole.value_or(glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f);
+      gpu::KindDriveGpu& out = g.drives[d];
+      out.chain_first = chain_first;
+      out.chain_bones = static_cast<std::uint32_t>(bones);
+      out.solver = two_bone ? CROWD_SOLVER_TWO_BONE : CROWD_SOLVER_FABRIK;
+      out.mirrored = drives[static_cast<std::size_t>(d)].mirrored ? CROWD_DRIVE_MIRRORED : 0u;
+      out.pole = glm::vec4(chain.pole.value_or(glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f);
       if (scene.motion.enabled) {
         // The curve meshed with this kind's target cells (retarget/target_surface.h).
         const retarget::SourceGrid grid =
             retarget::source_grid_for(kind.target, motion.curve(drives[static_cast<std::size_t>(d)].mirrored).grid);
-        g.source_grid[d] = pack_grid(grid);
-        g.grid_cells[2 * d] = static_cast<std::uint32_t>(grid.columns);
-        g.grid_cells[2 * d + 1] = static_cast<std::uint32_t>(grid.rows);
-        g.reach_mode[d] = kind.target.reach == retarget::ReachMode::Drop ? CROWD_REACH_DROP : CROWD_REACH_CLAMP;
+        out.source_grid = pack_grid(grid);
+        out.grid_columns = static_cast<std::uint32_t>(grid.columns);
+        out.grid_rows = static_cast<std::uint32_t>(grid.rows);
+        out.reach_mode = kind.target.reach == retarget::ReachMode::Drop ? CROWD_REACH_DROP : CROWD_REACH_CLAMP;
       }
     }
     // Does any joint hang off a driven chain's joint without being the chain's next joint? Then
@@ -211,14 +212,14 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
       for (std::size_t j = 1; j < skeleton.joints.size(); ++j) {
         const auto at = std::find(chain.begin(), chain.end(), skeleton.joints[j].parent);
         if (at != chain.end() && (at + 1 == chain.end() || *(at + 1) != static_cast<int>(j)))
-          g.drive_info.z |= CROWD_KIND_TRACKS_ROTATIONS;
+          g.flags |= CROWD_KIND_TRACKS_ROTATIONS;
       }
     }
     // A kind with a skinned mesh draws it for near characters (engine/skinned_meshes.h): its
     // vertices follow every joint's rotation, so the pass tracks them all.
     if (has_skinned_mesh(kind)) {
-      g.mesh.x = ++mesh_kinds;
-      g.drive_info.z |= CROWD_KIND_TRACKS_ROTATIONS;
+      g.mesh = ++mesh_kinds;
+      g.flags |= CROWD_KIND_TRACKS_ROTATIONS;
     }
     data.kinds.push_back(g);
   }

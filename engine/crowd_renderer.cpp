@@ -168,7 +168,7 @@ void CrowdRenderer::create_buffers() {
   drive_buffer_ = device_buffer(bytes_of(data_.drives), kAddressed, "crowd.drives");
   joints_world_buffer_ = device_buffer(data_.joint_count * sizeof(gpu::vec4), kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                        "crowd.joints_world");
-  // Scratch rotations only for kinds whose joints the pass turns (KindGpu::drive_info).
+  // Scratch rotations only for kinds whose joints the pass turns (KindGpu::flags).
   joint_rotation_buffer_ = device_buffer(tracks_rotations() ? data_.joint_count * sizeof(gpu::vec4) : 16,
                                          kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "crowd.joint_rotations");
   drive_result_buffer_ = device_buffer(data_.drive_count * sizeof(gpu::DriveResultGpu),
@@ -224,13 +224,13 @@ void CrowdRenderer::create_pipelines() {
     VkBool32 fabrik = VK_FALSE, drop = VK_FALSE, rotations = VK_FALSE, meshes = VK_FALSE;
   } uses;
   for (const auto& kind : data_.kinds) {
-    uses.chain_bones = std::max({uses.chain_bones, kind.chains.y, kind.chains.w});
     for (std::uint32_t d = 0; d < kind.joints.z; ++d) {
-      if ((d == 0 ? kind.drive_info.x : kind.drive_info.y) == CROWD_SOLVER_FABRIK) uses.fabrik = VK_TRUE;
-      if ((d == 0 ? kind.reach_mode.x : kind.reach_mode.y) == CROWD_REACH_DROP) uses.drop = VK_TRUE;
+      uses.chain_bones = std::max(uses.chain_bones, kind.drives[d].chain_bones);
+      if (kind.drives[d].solver == CROWD_SOLVER_FABRIK) uses.fabrik = VK_TRUE;
+      if (kind.drives[d].reach_mode == CROWD_REACH_DROP) uses.drop = VK_TRUE;
     }
-    if ((kind.drive_info.z & CROWD_KIND_TRACKS_ROTATIONS) != 0u) uses.rotations = VK_TRUE;
-    if (kind.mesh.x != 0u) uses.meshes = VK_TRUE;
+    if ((kind.flags & CROWD_KIND_TRACKS_ROTATIONS) != 0u) uses.rotations = VK_TRUE;
+    if (kind.mesh != 0u) uses.meshes = VK_TRUE;
   }
   const std::array<VkSpecializationMapEntry, 5> entries{{
       {CROWD_SPEC_CHAIN_BONES, offsetof(decltype(uses), chain_bones), sizeof(std::uint32_t)},
@@ -420,7 +420,7 @@ std::uint64_t CrowdRenderer::device_bytes() const {
 }
 
 bool CrowdRenderer::tracks_rotations() const {
-  return std::any_of(data_.kinds.begin(), data_.kinds.end(), [](const gpu::KindGpu& k) { return (k.drive_info.z & CROWD_KIND_TRACKS_ROTATIONS) != 0u; });
+  return std::any_of(data_.kinds.begin(), data_.kinds.end(), [](const gpu::KindGpu& k) { return (k.flags & CROWD_KIND_TRACKS_ROTATIONS) != 0u; });
 }
 
 std::vector<glm::quat> CrowdRenderer::read_joint_rotations() const {

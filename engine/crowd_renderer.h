@@ -115,7 +115,7 @@ class CrowdRenderer {
   std::vector<glm::vec3> read_joint_positions() const;
   // Every joint's rotation from rest (character frame) after the last frame, where the compute
   // pass turns joints: kinds with a skinned mesh or with joints hanging off a chain (KindGpu::
-  // drive_info); empty when no kind needs rotations. Indexed like read_joint_positions.
+  // flags); empty when no kind needs rotations. Indexed like read_joint_positions.
   std::vector<glm::quat> read_joint_rotations() const;
   // Every drive's target, error and status after the last frame (data().characters[c].first_drive).
   std::vector<gpu::DriveResultGpu> read_drive_results() const;

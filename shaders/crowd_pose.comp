@@ -122,7 +122,7 @@ void pose_character(uint c, uint partial) {
 
     // 1. Rest pose (character frame), identity rotations.
     base = character.first_joint;
-    rotations = kAnyRotations && (kind.drive_info.z & CROWD_KIND_TRACKS_ROTATIONS) != 0u;  // see KindGpu: some joint hangs off a chain joint
+    rotations = kAnyRotations && (kind.flags & CROWD_KIND_TRACKS_ROTATIONS) != 0u;  // see KindGpu: some joint hangs off a chain joint
     for (uint j = 0u; j < joint_count; ++j) {
       SkeletonJoint joint = skeleton[first + j];
       vec3 offset = joint.rest_offset * bone_scales.values[base + j];
@@ -137,10 +137,11 @@ void pose_character(uint c, uint partial) {
     float curve_time = frame.time.x * character.speed + character.phase;
     vec3 curve_point = driven ? sample_curve(curve_time) : vec3(0.0);
     for (uint d = 0u; d < kind.joints.z && driven; ++d) {
-      uint chain_first = d == 0u ? kind.chains.x : kind.chains.z;
-      chain_bones = d == 0u ? kind.chains.y : kind.chains.w;
-      uint solver = d == 0u ? kind.drive_info.x : kind.drive_info.y;
-      uint mirrored = ((d == 0u ? kind.drive_info.z : kind.drive_info.w) & CROWD_DRIVE_MIRRORED);
+      KindDriveGpu kind_drive = kind.drives[d];
+      uint chain_first = kind_drive.chain_first;
+      chain_bones = kind_drive.chain_bones;
+      uint solver = kind_drive.solver;
+      uint mirrored = kind_drive.mirrored;
       DriveGpu drive = drive_array.drives[character.first_drive + d];
 
       chain_has_limits = false;
@@ -158,8 +159,8 @@ void pose_character(uint c, uint partial) {
 
       Mapping mapping;
       mapping.source = source_surface(mirrored);
-      mapping.source_grid = kind.source_grid[d];
-      mapping.cells = d == 0u ? kind.grid_cells.xy : kind.grid_cells.zw;
+      mapping.source_grid = kind_drive.source_grid;
+      mapping.cells = uvec2(kind_drive.grid_columns, kind_drive.grid_rows);
       mapping.target = target_surface(drive);
       mapping.target_grid = drive.target_grid;
       mapping.height_scale = drive.height_scale;
@@ -167,7 +168,7 @@ void pose_character(uint c, uint partial) {
       uint mapping_case;
       vec3 local_target = map_curve_point(mapping, curve_point, mapping_case);
       bool clamped = false, dropped = false;
-      if (kAnyDrop && (d == 0u ? kind.reach_mode.x : kind.reach_mode.y) == CROWD_REACH_DROP)
+      if (kAnyDrop && kind_drive.reach_mode == CROWD_REACH_DROP)
         local_target = drop_unreachable(mapping, drive.reach, drive.reach_axis.xyz, curve_time, local_target, dropped, clamped);
       else
         clamped = clamp_to_reach(local_target, drive.reach, drive.reach_axis.xyz);
@@ -178,7 +179,7 @@ void pose_character(uint c, uint partial) {
       ik.error = 0.0;
       ik.iterations = 0u;
       if (stage_limit != CROWD_STAGE_MAPPING)
-        ik = !kAnyFabrik || solver == CROWD_SOLVER_TWO_BONE ? solve_two_bone(target, kind.pole[d].xyz)
+        ik = !kAnyFabrik || solver == CROWD_SOLVER_TWO_BONE ? solve_two_bone(target, kind_drive.pole.xyz)
                                          : solve_fabrik(target, motion.ik.x, uint(motion.ik.y));
       if (rotations) chain_rotations();
       for (uint i = 0u; i <= chain_bones; ++i) {
@@ -236,7 +237,7 @@ void pose_character(uint c, uint partial) {
     float pixels = radius / distance * frame.camera_position.w;
     distant = visible && pixels < frame.lod.y;
     coarse = visible && !distant && pixels < frame.lod.x;
-    skinned = kAnyMesh && visible && !distant && !coarse && kind.mesh.x != 0u && pixels >= frame.lod.z;
+    skinned = kAnyMesh && visible && !distant && !coarse && kind.mesh != 0u && pixels >= frame.lod.z;
     bones = !visible ? 0u : distant ? 1u : coarse ? kind.joints.w : skinned ? 0u : joint_count - 1u;
   }
 
@@ -307,7 +308,7 @@ void pose_character(uint c, uint partial) {
   // characters are near, so one atomic each costs little.
   if (skinned) {
     MeshDrawArgsArray mesh_args = MeshDrawArgsArray(frame.addresses.mesh_draw_args);
-    uint m = kind.mesh.x - 1u;
+    uint m = kind.mesh - 1u;
     uint slot = atomicAdd(mesh_args.draws[m].instance_count, 1u);
     atomicAdd(mesh_args.draws[m].shadow_instance_count, 1u);
     UintArray(frame.addresses.mesh_instances).values[mesh_args.draws[m].instance_base + slot] = c;

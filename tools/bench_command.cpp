@@ -207,7 +207,7 @@ Point measure(const std::string& sweep, const retarget::Scene& scene, engine::Co
   std::uint64_t bones = 0;
   for (const auto& c : renderer->data().characters) {
     const auto& kind = renderer->data().kinds[c.kind];
-    bones += kind.chains.y + (kind.joints.z > 1 ? kind.chains.w : 0u);
+    for (std::uint32_t d = 0; d < kind.joints.z; ++d) bones += kind.drives[d].chain_bones;
   }
   const double drives = static_cast<double>(renderer->data().drive_count);
   const double compute_s = stage_median[3] / 1000.0;

@@ -45,10 +45,10 @@ using uint = std::uint32_t;
 #define CROWD_MAX_DRIVES 2  // a driven chain and its mirror
 
 // Codes that cross the CPU-GPU boundary, defined once here for both sides.
-// Chain solvers (KindGpu::drive_info.xy; retarget::ChainSolver resolved per kind).
+// Chain solvers (KindDriveGpu::solver; retarget::ChainSolver resolved per kind).
 #define CROWD_SOLVER_TWO_BONE 0u
 #define CROWD_SOLVER_FABRIK 1u
-// Reach modes (KindGpu::reach_mode.xy; retarget::ReachMode).
+// Reach modes (KindDriveGpu::reach_mode; retarget::ReachMode).
 #define CROWD_REACH_CLAMP 0u
 #define CROWD_REACH_DROP 1u
 // Playback modes (MotionUniforms::curve_info.y; retarget::PlaybackMode with auto resolved).
@@ -64,8 +64,7 @@ using uint = std::uint32_t;
 #define CROWD_IK_OUT_OF_REACH 1u
 #define CROWD_IK_LIMITED 2u
 #define CROWD_IK_ITERATION_CAP 3u
-// KindGpu::drive_info.zw: bit 0, the drive is mirrored; drive_info.z bit 1, the pass tracks
-// rotations (a joint hangs off a chain joint without being in the chain, or a skinned mesh).
+// KindDriveGpu::mirrored, KindGpu::flags.
 #define CROWD_DRIVE_MIRRORED 1u
 #define CROWD_KIND_TRACKS_ROTATIONS 2u
 // Where `crowd bench` stops the compute pass to time its stages (FrameUniforms::counts.z).
@@ -169,25 +168,36 @@ struct SkeletonJoint {
   uint pad2;
 };
 
+// One driven chain of a kind (a kind drives up to CROWD_MAX_DRIVES: a chain and its mirror).
+struct KindDriveGpu {
+  CROWD_ALIGN16 vec4 pole;         // the chain's pole (character frame), w unused
+  // The source grid the curve is meshed with for this kind's target (its cells): xy (u0, v0), zw
+  // the cell size (Δu, Δv) on the (mirrored) curve's surface.
+  CROWD_ALIGN16 vec4 source_grid;
+  uint chain_first;                // first entry in the chain-joint table
+  uint chain_bones;
+  uint solver;                     // CROWD_SOLVER_*
+  uint mirrored;                   // CROWD_DRIVE_MIRRORED or 0
+  uint grid_columns;               // of the source grid
+  uint grid_rows;
+  uint reach_mode;                 // CROWD_REACH_* (clamp also after a fit)
+  uint pad0;
+};
+
 // One kind of character: where its joints and chains are.
 struct KindGpu {
   CROWD_ALIGN16 uvec4 joints;     // x first joint in the skeleton table, y joint count, z drive
                                   // count, w bones drawn at the coarse level of detail
-  CROWD_ALIGN16 uvec4 chains;     // per drive: x, z first entry in the chain-joint table; y, w bones
-  CROWD_ALIGN16 uvec4 drive_info; // x, y solver per drive (0 two-bone, 1 FABRIK); z, w bit 0 the
-                                  // drive is mirrored; z bit 1: a joint hangs off a chain joint
-                                  // without being in the chain, so the pass must track rotations
-  CROWD_ALIGN16 vec4 pole[CROWD_MAX_DRIVES];  // per drive: the chain's pole (character frame), w unused
   CROWD_ALIGN16 vec4 silhouette;  // the distant level of detail, one capsule at scale 1: x bottom
                                   // and y top of its axis above the root (m), z radius, w unused
-  // Per drive: the source grid the curve is meshed with for this kind's target (its cells), xy
-  // (u0, v0) and zw the cell size (Δu, Δv) on the (mirrored) curve's surface.
-  CROWD_ALIGN16 vec4 source_grid[CROWD_MAX_DRIVES];
-  CROWD_ALIGN16 uvec4 grid_cells;  // x, y columns and rows of drive 0; z, w of drive 1
-  CROWD_ALIGN16 uvec4 reach_mode;  // x, y per drive: 0 clamp (also after a fit), 1 drop; zw unused
-  CROWD_ALIGN16 uvec4 mesh;        // x: 1 + the kind's skinned mesh (its MeshDrawArgs), drawn for
-                                   // characters at the near level of detail; 0: capsules only.
-                                   // yzw unused
+  uint flags;                     // CROWD_KIND_TRACKS_ROTATIONS: a joint hangs off a chain joint
+                                  // without being in the chain, or a skinned mesh follows every
+                                  // joint, so the pass tracks rotations
+  uint mesh;                      // 1 + the kind's skinned mesh (its MeshDrawArgs), drawn for
+                                  // characters at the near level of detail; 0: capsules only
+  uint pad0;
+  uint pad1;
+  CROWD_ALIGN16 KindDriveGpu drives[CROWD_MAX_DRIVES];
 };
 
 // One character: where it stands, how it looks, where its data lives.

@@ -133,7 +133,7 @@ ParityReport compare(const Scene& scene, const std::vector<Character>& cpu_chara
           }
         }
         // The rotations a skinned mesh follows: the GPU's against the CPU reference's, up to sign.
-        if (!rotations.empty() && (renderer.data().kinds[layout.kind].drive_info.z & 2u) != 0u) {
+        if (!rotations.empty() && (renderer.data().kinds[layout.kind].flags & CROWD_KIND_TRACKS_ROTATIONS) != 0u) {
           const auto& skeleton = scene.characters.kinds[static_cast<std::size_t>(character.kind)].skeleton;
           const auto rest = skeleton.rest_offsets(crowd::retarget::character_proportions(scene.characters, character));
           std::vector<glm::vec3> positions(joint_count);

@@ -75,8 +75,18 @@ TEST(SharedLayout, SkeletonJoint) {
 
 TEST(SharedLayout, KindGpu) {
   expect_layout("KindGpu", sizeof(crowd::gpu::KindGpu),
-                {CROWD_MEMBER(KindGpu, joints), CROWD_MEMBER(KindGpu, chains), CROWD_MEMBER(KindGpu, drive_info), CROWD_MEMBER(KindGpu, pole), CROWD_MEMBER(KindGpu, silhouette),
-                 CROWD_MEMBER(KindGpu, source_grid), CROWD_MEMBER(KindGpu, grid_cells), CROWD_MEMBER(KindGpu, reach_mode), CROWD_MEMBER(KindGpu, mesh)});
+                {CROWD_MEMBER(KindGpu, joints), CROWD_MEMBER(KindGpu, silhouette), CROWD_MEMBER(KindGpu, flags),
+                 CROWD_MEMBER(KindGpu, mesh), CROWD_MEMBER(KindGpu, pad0), CROWD_MEMBER(KindGpu, pad1),
+                 CROWD_MEMBER(KindGpu, drives)});
+}
+
+TEST(SharedLayout, KindDriveGpu) {
+  expect_layout("KindDriveGpu", sizeof(crowd::gpu::KindDriveGpu),
+                {CROWD_MEMBER(KindDriveGpu, pole), CROWD_MEMBER(KindDriveGpu, source_grid),
+                 CROWD_MEMBER(KindDriveGpu, chain_first), CROWD_MEMBER(KindDriveGpu, chain_bones),
+                 CROWD_MEMBER(KindDriveGpu, solver), CROWD_MEMBER(KindDriveGpu, mirrored),
+                 CROWD_MEMBER(KindDriveGpu, grid_columns), CROWD_MEMBER(KindDriveGpu, grid_rows),
+                 CROWD_MEMBER(KindDriveGpu, reach_mode), CROWD_MEMBER(KindDriveGpu, pad0)});
 }
 
 TEST(SharedLayout, CharacterGpu) {

@@ -225,7 +225,8 @@ double BenchBaselines::time_dispatch(const Kernel& kernel, std::uint32_t element
     stamps.write(cmd, 0);
     between_repetitions(cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kernel.pipeline.get());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kernel.layout.get(), 0, 1, &kernel.set.set, 0, nullptr);
+    const VkDescriptorSet set = kernel.set.get();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kernel.layout.get(), 0, 1, &set, 0, nullptr);
     const glm::uvec4 push(elements, 0u, 0u, 0u);
     vkCmdPushConstants(cmd, kernel.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
     vkCmdDispatch(cmd, (elements + 63u) / 64u, 1, 1);
@@ -253,7 +254,8 @@ double BenchBaselines::time_draw(bool impostors, int frames) {
     stamps.write(cmd, 0);
     const float clear[3] = {background_.x, background_.y, background_.z};
     target_->begin(cmd, clear);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_layout_.get(), 0, 1, &draw_set_.set, 0, nullptr);
+    const VkDescriptorSet set = draw_set_.get();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_layout_.get(), 0, 1, &set, 0, nullptr);
     if (impostors) {
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, impostor_pipeline_.get());
       vkCmdBindIndexBuffer(cmd, index_buffer_.get(), 0, VK_INDEX_TYPE_UINT32);

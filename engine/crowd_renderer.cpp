@@ -84,8 +84,7 @@ VkDeviceSize bytes_of(const std::vector<T>& v) {
 CrowdRenderer::CrowdRenderer(Context& context, const retarget::Scene& scene,
                              std::span<const retarget::Character> characters, VkExtent2D extent,
                              CrowdRendererOptions options)
-    : context_(context), scene_(scene), options_(options), motion_(scene), camera_(scene.camera),
-      characters_(characters) {
+    : context_(context), scene_(scene), options_(options), motion_(scene), camera_(scene.camera) {
   character_count_ = static_cast<std::uint32_t>(characters.size());
   // Blocks of CROWD_POSE_GROUP_SIZE characters, a whole number of them per work group (each
   // invocation poses CROWD_POSE_CHARACTERS_PER_INVOCATION characters, one per block).
@@ -136,9 +135,6 @@ CrowdRenderer::CrowdRenderer(Context& context, const retarget::Scene& scene,
 CrowdRenderer::~CrowdRenderer() {
   // If a frame threw between submit and fence, the GPU may still use what is about to be freed.
   vkDeviceWaitIdle(context_.device());
-  // Freed explicitly rather than with the pool: Mesa 22.3's lavapipe leaks the debug name of a
-  // descriptor set that is released by destroying its pool (found by LeakSanitizer).
-  if (descriptor_set_) vkFreeDescriptorSets(context_.device(), descriptor_pool_.get(), 1, &descriptor_set_);
 }
 
 void CrowdRenderer::create_buffers() {
@@ -155,50 +151,50 @@ void CrowdRenderer::create_buffers() {
   };
   // Written in the command stream (vkCmdUpdateBuffer), so that frames in flight never see
   // each other's uniforms.
-  frame_buffer_ = device_buffer(sizeof(gpu::FrameUniforms),
+  buffers_.frame = device_buffer(sizeof(gpu::FrameUniforms),
                                 VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                 "crowd.frame_uniforms");
-  motion_buffer_ = device_buffer(sizeof(gpu::MotionUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "crowd.motion");
-  skeleton_buffer_ = device_buffer(bytes_of(data_.skeleton), kStorage, "crowd.skeleton");
-  kind_buffer_ = device_buffer(bytes_of(data_.kinds), kStorage, "crowd.kinds");
-  chain_joint_buffer_ = device_buffer(bytes_of(data_.chain_joints), kStorage, "crowd.chain_joints");
-  curve_buffer_ = device_buffer(bytes_of(data_.curve), kStorage, "crowd.curve");
-  character_buffer_ = device_buffer(bytes_of(data_.characters), kAddressed, "crowd.characters");
-  bone_scale_buffer_ = device_buffer(bytes_of(data_.bone_scales), kAddressed, "crowd.bone_scales");
-  drive_buffer_ = device_buffer(bytes_of(data_.drives), kAddressed, "crowd.drives");
-  joints_world_buffer_ = device_buffer(data_.joint_count * sizeof(gpu::vec4), kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+  buffers_.motion = device_buffer(sizeof(gpu::MotionUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "crowd.motion");
+  buffers_.skeleton = device_buffer(bytes_of(data_.skeleton), kStorage, "crowd.skeleton");
+  buffers_.kinds = device_buffer(bytes_of(data_.kinds), kStorage, "crowd.kinds");
+  buffers_.chain_joints = device_buffer(bytes_of(data_.chain_joints), kStorage, "crowd.chain_joints");
+  buffers_.curve = device_buffer(bytes_of(data_.curve), kStorage, "crowd.curve");
+  buffers_.characters = device_buffer(bytes_of(data_.characters), kAddressed, "crowd.characters");
+  buffers_.bone_scales = device_buffer(bytes_of(data_.bone_scales), kAddressed, "crowd.bone_scales");
+  buffers_.drives = device_buffer(bytes_of(data_.drives), kAddressed, "crowd.drives");
+  buffers_.joints_world = device_buffer(data_.joint_count * sizeof(gpu::vec4), kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                        "crowd.joints_world");
   // Scratch rotations only for kinds whose joints the pass turns (KindGpu::flags).
-  joint_rotation_buffer_ = device_buffer(tracks_rotations() ? data_.joint_count * sizeof(gpu::vec4) : 16,
+  buffers_.joint_rotations = device_buffer(tracks_rotations() ? data_.joint_count * sizeof(gpu::vec4) : 16,
                                          kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "crowd.joint_rotations");
-  drive_result_buffer_ = device_buffer(data_.drive_count * sizeof(gpu::DriveResultGpu),
+  buffers_.drive_results = device_buffer(data_.drive_count * sizeof(gpu::DriveResultGpu),
                                        kAddressed | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "crowd.drive_results");
-  capsule_buffer_ = device_buffer(data_.bone_count * sizeof(gpu::CapsuleInstance), kAddressed, "crowd.capsules");
-  index_buffer_ = device_buffer(indices.size() * sizeof(std::uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+  buffers_.capsules = device_buffer(data_.bone_count * sizeof(gpu::CapsuleInstance), kAddressed, "crowd.capsules");
+  buffers_.indices = device_buffer(indices.size() * sizeof(std::uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
                                 "crowd.capsule_indices");
-  draw_args_buffer_ = device_buffer(sizeof(gpu::DrawArgs),
+  buffers_.draw_args = device_buffer(sizeof(gpu::DrawArgs),
                                     kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                     "crowd.draw_args");
-  stats_buffer_ = device_buffer(VkDeviceSize{partial_count_} * sizeof(gpu::StatsPartial),
+  buffers_.stats = device_buffer(VkDeviceSize{partial_count_} * sizeof(gpu::StatsPartial),
                                 kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "crowd.stats");
   for (std::uint32_t s = 0; s < kFrameSlots; ++s) {
     slots_[s].draw_args_readback = Buffer(context_, sizeof(gpu::DrawArgs), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                           MemoryUse::Readback, slot_name("crowd.draw_args.readback", s));
-    slots_[s].stats_readback = Buffer(context_, stats_buffer_.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+    slots_[s].stats_readback = Buffer(context_, buffers_.stats.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                       MemoryUse::Readback, slot_name("crowd.stats.readback", s));
   }
-  upload(context_, motion_buffer_, std::as_bytes(std::span(&data_.motion, 1)));
+  upload(context_, buffers_.motion, std::as_bytes(std::span(&data_.motion, 1)));
   const auto upload_vector = [&](Buffer& buffer, const auto& values) {
     if (!values.empty()) upload(context_, buffer, std::as_bytes(std::span(values)));
   };
-  upload_vector(skeleton_buffer_, data_.skeleton);
-  upload_vector(kind_buffer_, data_.kinds);
-  upload_vector(chain_joint_buffer_, data_.chain_joints);
-  upload_vector(curve_buffer_, data_.curve);
-  upload_vector(character_buffer_, data_.characters);
-  upload_vector(bone_scale_buffer_, data_.bone_scales);
-  upload_vector(drive_buffer_, data_.drives);
-  upload_vector(index_buffer_, indices);
+  upload_vector(buffers_.skeleton, data_.skeleton);
+  upload_vector(buffers_.kinds, data_.kinds);
+  upload_vector(buffers_.chain_joints, data_.chain_joints);
+  upload_vector(buffers_.curve, data_.curve);
+  upload_vector(buffers_.characters, data_.characters);
+  upload_vector(buffers_.bone_scales, data_.bone_scales);
+  upload_vector(buffers_.drives, data_.drives);
+  upload_vector(buffers_.indices, indices);
 }
 
 void CrowdRenderer::create_pipelines() {
@@ -250,49 +246,20 @@ void CrowdRenderer::create_pipelines() {
 }
 
 void CrowdRenderer::create_descriptors() {
-  const std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
-                                                   {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6}}};
-  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool_info.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;  // see ~CrowdRenderer
-  pool_info.maxSets = 1;
-  pool_info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
-  pool_info.pPoolSizes = sizes.data();
-  VkDescriptorPool pool = VK_NULL_HANDLE;
-  CROWD_VK(vkCreateDescriptorPool(context_.device(), &pool_info, nullptr, &pool));
-  descriptor_pool_ = {context_.device(), pool, vkDestroyDescriptorPool};
-  context_.name(pool, "crowd.descriptor_pool");
-
-  const VkDescriptorSetLayout set_layout = set_layout_.get();
-  VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  info.descriptorPool = pool;
-  info.descriptorSetCount = 1;
-  info.pSetLayouts = &set_layout;
-  CROWD_VK(vkAllocateDescriptorSets(context_.device(), &info, &descriptor_set_));
-  context_.name(descriptor_set_, "crowd.descriptor_set");
-
-  const std::array<std::pair<std::uint32_t, const Buffer*>, 8> buffers{{
-      {CROWD_BINDING_FRAME, &frame_buffer_},
-      {CROWD_BINDING_MOTION, &motion_buffer_},
-      {CROWD_BINDING_SKELETON, &skeleton_buffer_},
-      {CROWD_BINDING_KINDS, &kind_buffer_},
-      {CROWD_BINDING_CHAIN_JOINTS, &chain_joint_buffer_},
-      {CROWD_BINDING_CURVE, &curve_buffer_},
-      {CROWD_BINDING_DRAW_ARGS, &draw_args_buffer_},
-      {CROWD_BINDING_STATS, &stats_buffer_},
+  constexpr VkDescriptorType kUniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  const std::array<BufferBinding, 8> bindings{{
+      {CROWD_BINDING_FRAME, kUniform, buffers_.frame.get()},
+      {CROWD_BINDING_MOTION, kUniform, buffers_.motion.get()},
+      {CROWD_BINDING_SKELETON, kStorage, buffers_.skeleton.get()},
+      {CROWD_BINDING_KINDS, kStorage, buffers_.kinds.get()},
+      {CROWD_BINDING_CHAIN_JOINTS, kStorage, buffers_.chain_joints.get()},
+      {CROWD_BINDING_CURVE, kStorage, buffers_.curve.get()},
+      {CROWD_BINDING_DRAW_ARGS, kStorage, buffers_.draw_args.get()},
+      {CROWD_BINDING_STATS, kStorage, buffers_.stats.get()},
   }};
-  std::array<VkDescriptorBufferInfo, 8> infos{};
-  std::array<VkWriteDescriptorSet, 8> writes{};
-  for (std::size_t i = 0; i < buffers.size(); ++i) {
-    const bool uniform = buffers[i].first == CROWD_BINDING_FRAME || buffers[i].first == CROWD_BINDING_MOTION;
-    infos[i] = {buffers[i].second->get(), 0, VK_WHOLE_SIZE};
-    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[i].dstSet = descriptor_set_;
-    writes[i].dstBinding = buffers[i].first;
-    writes[i].descriptorCount = 1;
-    writes[i].descriptorType = uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[i].pBufferInfo = &infos[i];
-  }
-  vkUpdateDescriptorSets(context_.device(), static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
+  descriptors_ = create_descriptor_set(context_, set_layout_.get(), bindings, "crowd.descriptor_set");
+  descriptor_set_ = descriptors_.get();
 }
 
 void CrowdRenderer::write_frame_uniforms(float seconds, std::uint32_t stage) {
@@ -304,13 +271,13 @@ void CrowdRenderer::write_frame_uniforms(float seconds, std::uint32_t stage) {
     return glm::uvec2(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(a >> 32));
   };
   gpu::BufferAddresses& a = u.addresses;
-  a.characters = split(character_buffer_.address());
-  a.bone_scales = split(bone_scale_buffer_.address());
-  a.drives = split(drive_buffer_.address());
-  a.joints_world = split(joints_world_buffer_.address());
-  a.drive_results = split(drive_result_buffer_.address());
-  a.capsules = split(capsule_buffer_.address());
-  a.joint_rotations = split(joint_rotation_buffer_.address());
+  a.characters = split(buffers_.characters.address());
+  a.bone_scales = split(buffers_.bone_scales.address());
+  a.drives = split(buffers_.drives.address());
+  a.joints_world = split(buffers_.joints_world.address());
+  a.drive_results = split(buffers_.drive_results.address());
+  a.capsules = split(buffers_.capsules.address());
+  a.joint_rotations = split(buffers_.joint_rotations.address());
   a.mesh_draw_args = split(meshes_->draw_args_address());
   a.mesh_instances = split(meshes_->instances_address());
   a.mesh_vertices = split(meshes_->vertices_address());
@@ -327,10 +294,10 @@ void CrowdRenderer::record_compute(VkCommandBuffer cmd) {
                  {VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0});
   static_assert(sizeof(gpu::FrameUniforms) % 4 == 0 && sizeof(gpu::FrameUniforms) <= 65536,
                 "vkCmdUpdateBuffer's limits");
-  vkCmdUpdateBuffer(cmd, frame_buffer_.get(), 0, sizeof(uniforms_), &uniforms_);
+  vkCmdUpdateBuffer(cmd, buffers_.frame.get(), 0, sizeof(uniforms_), &uniforms_);
   gpu::DrawArgs initial{};
   initial.index_count = kCapsulesPerInstance * 6;
-  vkCmdUpdateBuffer(cmd, draw_args_buffer_.get(), 0, sizeof(initial), &initial);
+  vkCmdUpdateBuffer(cmd, buffers_.draw_args.get(), 0, sizeof(initial), &initial);
   meshes_->record_reset(cmd);
   // TRANSFER rather than CLEAR/COPY as the source stage: validation layers 1.3.239 track
   // vkCmdUpdateBuffer as a copy (LAVAPIPE.md).
@@ -370,8 +337,8 @@ void CrowdRenderer::record(VkCommandBuffer cmd, std::uint32_t slot, bool copy_to
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &descriptor_set_, 0,
                           nullptr);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, capsule_pipeline_.get());
-  vkCmdBindIndexBuffer(cmd, index_buffer_.get(), 0, VK_INDEX_TYPE_UINT32);
-  vkCmdDrawIndexedIndirect(cmd, draw_args_buffer_.get(), 0, 1, sizeof(gpu::DrawArgs));
+  vkCmdBindIndexBuffer(cmd, buffers_.indices.get(), 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexedIndirect(cmd, buffers_.draw_args.get(), 0, 1, sizeof(gpu::DrawArgs));
   overlays_->draw(cmd, descriptor_set_);
   if (copy_to_host)
     target_->end_and_copy(cmd);
@@ -380,9 +347,9 @@ void CrowdRenderer::record(VkCommandBuffer cmd, std::uint32_t slot, bool copy_to
   out.timestamps->write(cmd, kRenderEnd);
 
   const VkBufferCopy args_copy{0, 0, sizeof(gpu::DrawArgs)};
-  vkCmdCopyBuffer(cmd, draw_args_buffer_.get(), out.draw_args_readback.get(), 1, &args_copy);
-  const VkBufferCopy stats_copy{0, 0, stats_buffer_.size()};
-  vkCmdCopyBuffer(cmd, stats_buffer_.get(), out.stats_readback.get(), 1, &stats_copy);
+  vkCmdCopyBuffer(cmd, buffers_.draw_args.get(), out.draw_args_readback.get(), 1, &args_copy);
+  const VkBufferCopy stats_copy{0, 0, buffers_.stats.size()};
+  vkCmdCopyBuffer(cmd, buffers_.stats.get(), out.stats_readback.get(), 1, &stats_copy);
   meshes_->record_readback(cmd, slot);
   copies_to_host_barrier(cmd);
 }
@@ -407,11 +374,7 @@ std::vector<T> CrowdRenderer::read_back(const Buffer& buffer, Buffer& readback, 
 
 std::uint64_t CrowdRenderer::device_bytes() const {
   std::uint64_t total = 0;
-  for (const Buffer* b : {&frame_buffer_, &motion_buffer_, &skeleton_buffer_, &kind_buffer_, &chain_joint_buffer_,
-                          &curve_buffer_, &character_buffer_, &bone_scale_buffer_, &drive_buffer_, &joints_world_buffer_,
-                          &joint_rotation_buffer_, &drive_result_buffer_, &capsule_buffer_, &index_buffer_,
-                          &draw_args_buffer_, &stats_buffer_})
-    total += b->size();
+  for (const Buffer* b : buffers_.all()) total += b->size();
   for (const Slot& slot : slots_) total += slot.draw_args_readback.size() + slot.stats_readback.size();
   total += meshes_->device_bytes();
   const VkExtent2D extent = target_->extent();
@@ -425,7 +388,7 @@ bool CrowdRenderer::tracks_rotations() const {
 
 std::vector<glm::quat> CrowdRenderer::read_joint_rotations() const {
   if (!tracks_rotations()) return {};
-  const auto values = read_back<gpu::vec4>(joint_rotation_buffer_, rotations_readback_, 0, data_.joint_count,
+  const auto values = read_back<gpu::vec4>(buffers_.joint_rotations, rotations_readback_, 0, data_.joint_count,
                                            "crowd.joint_rotations.readback");
   std::vector<glm::quat> out;
   out.reserve(values.size());
@@ -434,7 +397,7 @@ std::vector<glm::quat> CrowdRenderer::read_joint_rotations() const {
 }
 
 std::vector<glm::vec3> CrowdRenderer::read_joint_positions() const {
-  const auto joints = read_back<gpu::vec4>(joints_world_buffer_, joints_readback_, 0, data_.joint_count,
+  const auto joints = read_back<gpu::vec4>(buffers_.joints_world, joints_readback_, 0, data_.joint_count,
                                            "crowd.joints_world.readback");
   std::vector<glm::vec3> positions;
   positions.reserve(joints.size());
@@ -450,7 +413,7 @@ std::vector<gpu::DriveResultGpu> CrowdRenderer::read_drive_results(std::uint64_t
   if (first > data_.drive_count || count > data_.drive_count - first)
     throw std::out_of_range("read_drive_results: drives " + std::to_string(first) + " + " + std::to_string(count) +
                             " of " + std::to_string(data_.drive_count));
-  return read_back<gpu::DriveResultGpu>(drive_result_buffer_, drive_results_readback_, first, count,
+  return read_back<gpu::DriveResultGpu>(buffers_.drive_results, drive_results_readback_, first, count,
                                         "crowd.drive_results.readback");
 }
 
@@ -491,9 +454,11 @@ void CrowdRenderer::resize(VkExtent2D extent) {
   target_ = std::make_unique<RenderTarget>(context_, extent, "crowd.target");
 }
 
-void CrowdRenderer::rebuild_overlays() {
+void CrowdRenderer::rebuild_overlays(const retarget::OverlaySpec& overlays,
+                                     std::span<const retarget::Character> characters) {
   context_.wait_idle();
-  overlays_->set_lines(scene_, motion_, characters_);
+  scene_.overlays = overlays;
+  overlays_->set_lines(scene_, motion_, characters);
 }
 
 FrameResult CrowdRenderer::slot_result(std::uint32_t slot) {

@@ -20,6 +20,7 @@
 
 #include "engine/buffer.h"
 #include "engine/context.h"
+#include "engine/pipeline.h"
 #include "engine/crowd_gpu_data.h"
 #include "engine/render_target.h"
 #include "engine/timestamps.h"
@@ -95,9 +96,9 @@ class CrowdRenderer {
   const retarget::CameraSpec& camera() const { return camera_; }
   // A new offscreen target of `extent`; waits for the device first.
   void resize(VkExtent2D extent);
-  // Rebuilds the overlay lines from the scene's current `overlays` (the scene this renderer was
-  // made with may be changed there); waits for the device first.
-  void rebuild_overlays();
+  // Rebuilds the overlay lines for a new selection (`overlays`) of these characters (the ones
+  // this renderer was made with, as the caller holds them); waits for the device first.
+  void rebuild_overlays(const retarget::OverlaySpec& overlays, std::span<const retarget::Character> characters);
 
   const CrowdGpuData& data() const { return data_; }
   const retarget::CrowdMotion& motion() const { return motion_; }
@@ -136,7 +137,7 @@ class CrowdRenderer {
                            const char* name) const;
 
   Context& context_;
-  const retarget::Scene& scene_;
+  retarget::Scene scene_;  // a copy: the caller may change or drop its own
   CrowdRendererOptions options_;
   retarget::CrowdMotion motion_;
   CrowdGpuData data_;
@@ -147,22 +148,30 @@ class CrowdRenderer {
   gpu::FrameUniforms uniforms_{};
 
   std::unique_ptr<RenderTarget> target_;
-  Buffer frame_buffer_;
-  Buffer motion_buffer_;
-  Buffer skeleton_buffer_;
-  Buffer kind_buffer_;
-  Buffer chain_joint_buffer_;
-  Buffer curve_buffer_;
-  Buffer character_buffer_;
-  Buffer bone_scale_buffer_;
-  Buffer drive_buffer_;
-  Buffer joints_world_buffer_;
-  Buffer joint_rotation_buffer_;  // scratch of the compute pass, for kinds that need rotations
-  Buffer drive_result_buffer_;
-  Buffer capsule_buffer_;
-  Buffer index_buffer_;
-  Buffer draw_args_buffer_;
-  Buffer stats_buffer_;
+  // Every device buffer of the crowd frame, created and named in create_buffers(), bound in
+  // create_descriptors() and write_frame_uniforms() (addresses), counted by device_bytes().
+  struct Buffers {
+    Buffer frame;            // FrameUniforms, written in the command stream
+    Buffer motion;           // MotionUniforms
+    Buffer skeleton;         // SkeletonJoint per kind joint
+    Buffer kinds;            // KindGpu
+    Buffer chain_joints;     // the driven chains' joint indices
+    Buffer curve;            // the ONE stored curve's vertices
+    Buffer characters;       // CharacterGpu
+    Buffer bone_scales;      // float per character joint
+    Buffer drives;           // DriveGpu per driven chain
+    Buffer joints_world;     // vec4 per character joint
+    Buffer joint_rotations;  // scratch of the compute pass, for kinds that need rotations
+    Buffer drive_results;    // DriveResultGpu per driven chain
+    Buffer capsules;         // CapsuleInstance per bone drawn
+    Buffer indices;          // one chunk of capsule quads
+    Buffer draw_args;        // DrawArgs and the pass's counters
+    Buffer stats;            // StatsPartial per subgroup
+    std::array<const Buffer*, 16> all() const {
+      return {&frame, &motion, &skeleton, &kinds, &chain_joints, &curve, &characters, &bone_scales, &drives,
+              &joints_world, &joint_rotations, &drive_results, &capsules, &indices, &draw_args, &stats};
+    }
+  } buffers_;
   struct Slot {
     Buffer draw_args_readback;
     Buffer stats_readback;
@@ -170,7 +179,6 @@ class CrowdRenderer {
   };
   std::array<Slot, kFrameSlots> slots_;
   retarget::CameraSpec camera_;
-  std::span<const retarget::Character> characters_;  // the caller's, for rebuild_overlays
   // Host copies for read_joint_positions and read_drive_results, made at the first call and kept:
   // `crowd render --dump-poses` reads both every frame.
   mutable Buffer joints_readback_;
@@ -181,8 +189,8 @@ class CrowdRenderer {
 
   UniqueHandle<VkDescriptorSetLayout> set_layout_;
   UniqueHandle<VkPipelineLayout> pipeline_layout_;
-  UniqueHandle<VkDescriptorPool> descriptor_pool_;
-  VkDescriptorSet descriptor_set_ = VK_NULL_HANDLE;  // freed in the destructor, before the pool
+  OwnedDescriptorSet descriptors_;
+  VkDescriptorSet descriptor_set_ = VK_NULL_HANDLE;  // descriptors_.get()
   UniqueHandle<VkPipeline> pose_pipeline_;
   UniqueHandle<VkPipeline> ground_pipeline_;
   UniqueHandle<VkPipeline> capsule_pipeline_;

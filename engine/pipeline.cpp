@@ -146,35 +146,42 @@ OwnedDescriptorSet create_descriptor_set(const Context& context, VkDescriptorSet
       ++same->descriptorCount;
   }
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pool_info.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;  // see ~OwnedDescriptorSet
   pool_info.maxSets = 1;
   pool_info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
   pool_info.pPoolSizes = sizes.data();
   VkDescriptorPool pool = VK_NULL_HANDLE;
   CROWD_VK(vkCreateDescriptorPool(context.device(), &pool_info, nullptr, &pool));
-  OwnedDescriptorSet out;
-  out.pool = {context.device(), pool, vkDestroyDescriptorPool};
+  UniqueHandle<VkDescriptorPool> owned_pool{context.device(), pool, vkDestroyDescriptorPool};
   context.name(pool, debug_name + ".pool");
 
   VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   info.descriptorPool = pool;
   info.descriptorSetCount = 1;
   info.pSetLayouts = &layout;
-  CROWD_VK(vkAllocateDescriptorSets(context.device(), &info, &out.set));
-  context.name(out.set, debug_name);
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  CROWD_VK(vkAllocateDescriptorSets(context.device(), &info, &set));
+  context.name(set, debug_name);
 
   std::vector<VkDescriptorBufferInfo> infos(bindings.size());
   std::vector<VkWriteDescriptorSet> writes(bindings.size());
   for (std::size_t i = 0; i < bindings.size(); ++i) {
     infos[i] = {bindings[i].buffer, 0, VK_WHOLE_SIZE};
     writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[i].dstSet = out.set;
+    writes[i].dstSet = set;
     writes[i].dstBinding = bindings[i].binding;
     writes[i].descriptorCount = 1;
     writes[i].descriptorType = bindings[i].type;
     writes[i].pBufferInfo = &infos[i];
   }
   vkUpdateDescriptorSets(context.device(), static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
-  return out;
+  return OwnedDescriptorSet(std::move(owned_pool), set);
+}
+
+void OwnedDescriptorSet::reset() {
+  if (set_ != VK_NULL_HANDLE) vkFreeDescriptorSets(pool_.device(), pool_.get(), 1, &set_);
+  set_ = VK_NULL_HANDLE;
+  pool_.reset();
 }
 
 }  // namespace crowd::engine

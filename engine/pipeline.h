@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -28,15 +29,35 @@ UniqueHandle<VkPipeline> create_compute_pipeline(const Context& context, const s
                                                  VkPipelineLayout layout, const std::string& debug_name,
                                                  const VkSpecializationInfo* specialization = nullptr);
 
-// A descriptor set of one layout, in a pool of its own that frees it, its bindings written once.
+// A descriptor set of one layout, in a pool of its own, its bindings written once.
 struct BufferBinding {
   std::uint32_t binding;
   VkDescriptorType type;  // a uniform or storage buffer
   VkBuffer buffer;        // the whole buffer is bound
 };
-struct OwnedDescriptorSet {
-  UniqueHandle<VkDescriptorPool> pool;
-  VkDescriptorSet set = VK_NULL_HANDLE;  // freed with the pool
+class OwnedDescriptorSet {
+ public:
+  OwnedDescriptorSet() = default;
+  OwnedDescriptorSet(UniqueHandle<VkDescriptorPool> pool, VkDescriptorSet set) : pool_(std::move(pool)), set_(set) {}
+  // Frees the set before its pool goes: Mesa 22.3's lavapipe leaks the debug name of a set that
+  // is released by destroying its pool (found by LeakSanitizer).
+  ~OwnedDescriptorSet() { reset(); }
+  OwnedDescriptorSet(OwnedDescriptorSet&& other) noexcept
+      : pool_(std::move(other.pool_)), set_(std::exchange(other.set_, VK_NULL_HANDLE)) {}
+  OwnedDescriptorSet& operator=(OwnedDescriptorSet&& other) noexcept {
+    if (this != &other) {
+      reset();
+      pool_ = std::move(other.pool_);
+      set_ = std::exchange(other.set_, VK_NULL_HANDLE);
+    }
+    return *this;
+  }
+  VkDescriptorSet get() const { return set_; }
+
+ private:
+  void reset();
+  UniqueHandle<VkDescriptorPool> pool_;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
 };
 OwnedDescriptorSet create_descriptor_set(const Context& context, VkDescriptorSetLayout layout,
                                          std::span<const BufferBinding> bindings, const std::string& debug_name);

@@ -33,6 +33,7 @@ class UniqueHandle {
   UniqueHandle& operator=(const UniqueHandle&) = delete;
 
   Handle get() const { return handle_; }
+  VkDevice device() const { return device_; }
   explicit operator bool() const { return handle_ != VK_NULL_HANDLE; }
 
   void reset() {

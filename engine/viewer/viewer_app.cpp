@@ -443,7 +443,7 @@ ViewerReport ViewerApp::run() {
     if (pending_overlays_) {
       pending_overlays_ = false;
       update_overlays();
-      renderer_->rebuild_overlays();
+      renderer_->rebuild_overlays(scene_.overlays, characters_);
     }
     if (pending_pass_timing_) {
       pending_pass_timing_ = false;

@@ -11,13 +11,11 @@
 #include "retarget/curve_sampling.h"
 #include "retarget/ik_two_bone.h"
 #include "retarget/input_error.h"
+#include "retarget/skeleton_geometry.h"
 
 namespace crowd::engine {
 namespace {
 
-// Bones meeting at a joint at less than this angle count as one line: the coarse level of
-// detail draws them as one capsule.
-constexpr float kCollinearCosine = 0.94f;  // about 20°
 
 // The GPU reports IkStatus by its value (DriveResultGpu::status).
 static_assert(static_cast<std::uint32_t>(retarget::IkStatus::Reached) == CROWD_IK_REACHED &&
@@ -53,77 +51,9 @@ glm::vec4 pack_grid(const retarget::SourceGrid& grid) {
   return {grid.u0, grid.v0, retarget::cell_size(grid)};
 }
 
-// Which joints the coarse level of detail keeps: the root, leaves, branch points, every joint
-// of a driven chain, and joints where the skeleton bends at rest. The rest (a spine segment, a
-// knee between collinear bones) are merged into the bone through them.
-std::vector<bool> coarse_joints(const retarget::Skeleton& skeleton, std::span<const retarget::DriveSpec> drives) {
-  const std::size_t n = skeleton.joints.size();
-  std::vector<int> children(n, 0), only_child(n, -1);
-  for (std::size_t j = 1; j < n; ++j) {
-    const auto p = static_cast<std::size_t>(skeleton.joints[j].parent);
-    ++children[p];
-    only_child[p] = static_cast<int>(j);
-  }
-  std::vector<bool> kept(n, false);
-  for (const auto& drive : drives)
-    for (const int j : skeleton.chains[static_cast<std::size_t>(drive.chain)].joints) kept[static_cast<std::size_t>(j)] = true;
-  for (std::size_t j = 0; j < n; ++j) {
-    if (j == 0 || children[j] != 1) {
-      kept[j] = true;
-      continue;
-    }
-    const glm::vec3 in = skeleton.joints[j].rest_offset;
-    const glm::vec3 out = skeleton.joints[static_cast<std::size_t>(only_child[j])].rest_offset;
-    const float li = glm::length(in), lo = glm::length(out);
-    if (li <= 0.0f || lo <= 0.0f || glm::dot(in, out) < kCollinearCosine * li * lo) kept[j] = true;
-  }
-  return kept;
-}
-
-}  // namespace
-
-glm::vec4 character_bounds(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
-                           const retarget::Character& character) {
-  return character_bounds(scene, motion, character, retarget::character_proportions(scene.characters, character));
-}
-
-glm::vec4 character_bounds(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
-                           const retarget::Character& character, const retarget::Proportions& proportions) {
-  const auto& kind = scene.characters.kinds[static_cast<std::size_t>(character.kind)];
-  const auto& skeleton = kind.skeleton;
-  const std::vector<glm::vec3> rest = skeleton.rest_positions(proportions);
-  float widest = 0.0f;
-  for (std::size_t j = 0; j < rest.size(); ++j)
-    widest = std::max({widest, skeleton.joints[j].radius * proportions.bone_scale[j],
-                       skeleton.joint_sphere_radius(static_cast<int>(j)) * proportions.bone_scale[j]});
-  struct Ball {
-    glm::vec3 center;
-    float radius;
-  };
-  std::vector<Ball> balls;
-  for (const glm::vec3& p : rest) balls.push_back({p, 0.0f});
-  for (const auto& drive : motion.drives(character.kind)) {
-    const auto& chain = skeleton.chains[static_cast<std::size_t>(drive.chain)];
-    float reach = 0.0f;
-    for (const float l : skeleton.chain_bone_lengths(chain, proportions)) reach += l;
-    balls.push_back({rest[static_cast<std::size_t>(chain.joints.front())], reach});
-  }
-  glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const Ball& b : balls) {
-    lo = glm::min(lo, b.center - b.radius);
-    hi = glm::max(hi, b.center + b.radius);
-  }
-  const glm::vec3 center = 0.5f * (lo + hi);
-  float radius = 0.0f;
-  for (const Ball& b : balls) radius = std::max(radius, glm::length(b.center - center) + b.radius);
-  return {center, radius + widest};
-}
-
-CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
-                        std::span<const retarget::Character> characters) {
-  CrowdGpuData data;
+// The skeleton table, the kinds and their chains.
+void pack_kinds(const retarget::Scene& scene, const retarget::CrowdMotion& motion, CrowdGpuData& data) {
   const auto& spec = scene.characters;
-  std::vector<std::uint32_t> kind_first_joint;
   std::uint32_t mesh_kinds = 0;
   for (std::size_t k = 0; k < spec.kinds.size(); ++k) {
     const auto& kind = spec.kinds[k];
@@ -134,8 +64,7 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
                                  " joints, more than the GPU crowd's " + std::to_string(CROWD_MAX_JOINTS));
     gpu::KindGpu g{};
     const auto first = static_cast<std::uint32_t>(data.skeleton.size());
-    kind_first_joint.push_back(first);
-    const std::vector<bool> kept = coarse_joints(skeleton, drives);
+    const std::vector<bool> kept = retarget::coarse_level_joints(skeleton, drives);
     std::uint32_t coarse_bones = 0;
     for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
       const auto& joint = skeleton.joints[j];
@@ -165,19 +94,8 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
         break;
       }
     g.joints = glm::uvec4(first, skeleton.joints.size(), drives.size(), coarse_bones);
-    // The distant level's one capsule: from the lowest to the highest point of the rest pose,
-    // as wide as the widest bone.
-    {
-      const auto rest = skeleton.rest_positions();
-      float bottom = 1e30f, top = -1e30f, widest = 0.0f;
-      for (std::size_t j = 0; j < rest.size(); ++j) {
-        const float r = std::max(skeleton.joints[j].radius, skeleton.joint_sphere_radius(static_cast<int>(j)));
-        bottom = std::min(bottom, rest[j].y - r);
-        top = std::max(top, rest[j].y + r);
-        widest = std::max(widest, r);
-      }
-      g.silhouette = glm::vec4(std::max(bottom, 0.0f), top, widest, 0.0f);
-    }
+    const retarget::Silhouette silhouette = retarget::rest_silhouette(skeleton);
+    g.silhouette = glm::vec4(silhouette.bottom, silhouette.top, silhouette.radius, 0.0f);
     for (int d = 0; d < static_cast<int>(drives.size()); ++d) {
       const auto& chain = skeleton.chains[static_cast<std::size_t>(drives[static_cast<std::size_t>(d)].chain)];
       const std::size_t bones = chain.joints.size() - 1;
@@ -224,8 +142,10 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
     data.kinds.push_back(g);
   }
   if (data.chain_joints.empty()) data.chain_joints.push_back(0);  // no empty storage buffers
+}
 
-  // The curve, shared by every character.
+// The ONE stored curve and what every character shares about it.
+void pack_motion(const retarget::Scene& scene, const retarget::CrowdMotion& motion, CrowdGpuData& data) {
   data.curve.push_back(glm::vec4(0.0f));
   if (scene.motion.enabled) {
     const auto& curve = motion.curve(false);
@@ -243,8 +163,12 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
                          curve.period);
     m.ik = glm::vec4(scene.motion.tolerance, static_cast<float>(scene.motion.iterations), 0.0f, 0.0f);
   }
+}
 
-  // Per character.
+// Per character: its parameters, bone scales and driven chains, worked out by the CPU reference.
+void pack_characters(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
+                     std::span<const retarget::Character> characters, CrowdGpuData& data) {
+  const auto& spec = scene.characters;
   data.characters.reserve(characters.size());
   const bool fits = std::any_of(spec.kinds.begin(), spec.kinds.end(),
                                 [](const retarget::KindSpec& kind) { return kind.target.reach == retarget::ReachMode::Fit; });
@@ -259,7 +183,7 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
     g.speed = character.speed;
     // Worked out once: the bounds, the bone scales and every drive need them.
     const retarget::Proportions proportions = retarget::character_proportions(spec, character);
-    const glm::vec4 bounds = character_bounds(scene, motion, character, proportions);
+    const glm::vec4 bounds = retarget::character_bounds(scene, motion, character, proportions);
     g.bounds_center = glm::vec3(bounds);
     g.bounds_radius = bounds.w;
     g.kind = static_cast<std::uint32_t>(character.kind);
@@ -283,6 +207,16 @@ CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotio
     data.drive_count += drives.size();
     data.bone_count += kind.skeleton.joints.size() - 1;
   }
+}
+
+}  // namespace
+
+CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
+                        std::span<const retarget::Character> characters) {
+  CrowdGpuData data;
+  pack_kinds(scene, motion, data);
+  pack_motion(scene, motion, data);
+  pack_characters(scene, motion, characters, data);
   return data;
 }
 

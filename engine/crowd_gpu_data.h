@@ -39,13 +39,4 @@ struct CrowdGpuData {
 CrowdGpuData pack_crowd(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
                         std::span<const retarget::Character> characters);
 
-// Sphere (xyz centre in the character frame, w radius) around every pose `character` can take:
-// its rest pose with its proportions, and each driven chain's reach about the chain root, grown
-// by the widest bone or joint sphere.
-glm::vec4 character_bounds(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
-                           const retarget::Character& character);
-// The same with the character's proportions (retarget::character_proportions) worked out.
-glm::vec4 character_bounds(const retarget::Scene& scene, const retarget::CrowdMotion& motion,
-                           const retarget::Character& character, const retarget::Proportions& proportions);
-
 }  // namespace crowd::engine

@@ -8,6 +8,7 @@
 
 #include "engine/camera.h"
 #include "engine/crowd_renderer.h"
+#include "retarget/skeleton_geometry.h"
 #include "retarget/crowd.h"
 #include "retarget/crowd_motion.h"
 #include "retarget/input_error.h"
@@ -72,7 +73,7 @@ TEST(CrowdRenderer, CullingCountsOnlyCharactersInView) {
       const auto camera = crowd::engine::camera_matrices(scene.camera, 128.0f / 72.0f);
       std::uint32_t expected = 0;
       for (const Character& ch : characters) {
-        const glm::vec4 bounds = crowd::engine::character_bounds(scene, motion, ch);
+        const glm::vec4 bounds = crowd::retarget::character_bounds(scene, motion, ch);
         if (crowd::engine::sphere_in_frustum(camera.frustum, ch.position + rotate_y(glm::vec3(bounds), ch.yaw),
                                              bounds.w))
           ++expected;

@@ -8,7 +8,8 @@ set(CROWD_CLI_CASES
   curve_vectorize curve_metrics curve_figures curve_bad_input
   acquire_capture acquire_drawing acquire_bad_input
   curve_from_bvh curve_from_bvh_bad_input render_mocap_wave render_gltf_crowd render_interrupted
-  render_rerun_replaces_frames render_killed_then_rerun bench_interrupted
+  render_rerun_replaces_frames render_killed_then_rerun bench_interrupted render_frames_identical
+  bench_baselines_capture
   export_animation export_bad_paths
   view_bad_input view_no_display view_screenshot view_record_script)
 foreach(name IN LISTS CROWD_CLI_CASES)

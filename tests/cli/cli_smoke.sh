@@ -694,6 +694,43 @@ PY
       expect_in stderr "nothing this run began writing was left behind"
       expect_only
     done ;;
+  render_frames_identical)
+    # The same scene and frames give the same PNG bytes, run after run, though each frame is
+    # encoded on a worker thread while the next one renders.
+    expect_status "$(run render -o first --frames 0-5 --size 200x120)" 0
+    expect_status "$(run render -o second --frames 0-5 --size 200x120)" 0
+    for f in first/frame_*.png; do cmp -s "$f" "second/${f#first/}" || fail "$f differs between two runs"; done
+    [[ "$(ls first/frame_*.png | wc -l)" == 6 ]] || fail "first/ holds $(ls first)" ;;
+  bench_baselines_capture)
+    # The reference programs and the capture measurement, under validation: every ratio is there
+    # and positive, the capture's scratch frames are gone, the plots are drawn.
+    expect_status "$(run bench --counts 50 --frames 2 --warmup 1 --size 64x64 --cpu-sample 50 --baselines --capture 3 \
+      --validate -o out)" 0
+    expect_in stdout "render + PNG"
+    python3 - out/results.json out/results.csv <<'PY' || fail "bench results"
+import csv, json, sys
+doc = json.load(open(sys.argv[1]))
+v = doc["points"][0]["values"]
+for key in ("baseline_rest_pose_ms", "baseline_two_bone_ms", "baseline_capsule_write_ms", "baseline_impostor_draw_ms",
+            "baseline_mesh_draw_ms", "ratio_rest_pose_to_bare", "ratio_pose_instances_to_bare_capsule_write",
+            "ratio_compute_to_cpu_all_threads", "ratio_frame_to_bare_impostors", "ratio_naive_mesh_to_frame",
+            "gpu_bytes_per_character"):
+    assert isinstance(v.get(key), (int, float)) and v[key] > 0, (key, v.get(key))
+capture = doc["capture"]
+assert [c["frames"] for c in capture] == [3], capture
+c = capture[0]
+assert c["capture_frames_per_second"] > 0 and c["render_alone_frames_per_second"] > 0 and c["png_bytes_per_frame"] > 0, c
+assert abs(c["capture_to_render_ratio"] - c["capture_frames_per_second"] / c["render_alone_frames_per_second"]) < 1e-9, c
+row = next(csv.DictReader(open(sys.argv[2])))
+assert float(row["ratio_frame_to_bare_impostors"]) > 0, row
+PY
+    [[ ! -e out/capture-scratch ]] || fail "the capture's scratch folder was left behind"
+    if /usr/bin/python3 -c "import matplotlib" 2> /dev/null; then
+      /usr/bin/python3 "$source/tools/plot_bench.py" out > plot.log || fail "plot_bench.py failed: $(cat plot.log)"
+      for png in ratios capture; do [[ -s out/$png.png ]] || fail "out/$png.png missing"; done
+    else
+      echo "note ($case_name): python3-matplotlib is absent, plots not checked"
+    fi ;;
   render_rerun_replaces_frames)
     # A second render into a folder replaces the folder's frame set: frames 0-4 then 0-1 leave
     # two frames and a stats.json of two; a file of the user's there is left alone.

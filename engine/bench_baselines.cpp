@@ -120,8 +120,13 @@ BenchBaselines::BenchBaselines(const Context& context, const retarget::Scene& sc
                      kStorage | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT, MemoryUse::DeviceLocal, "baseline.capsules");
 
   // The kernels.
+  // A kernel whose buffers a bound range cannot span (lavapipe: 128 MiB, reached from about
+  // 300,000 characters) is not made: its time is reported as not measured.
+  const VkDeviceSize bound_range = context.properties().limits.maxStorageBufferRange;
   const auto make_kernel = [&](const char* shader, std::vector<std::pair<VkDescriptorType, const Buffer*>> buffers,
-                               const VkSpecializationInfo* specialization) {
+                               const VkSpecializationInfo* specialization) -> std::unique_ptr<Kernel> {
+    for (const auto& [type, buffer] : buffers)
+      if (type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER && buffer->size() > bound_range) return nullptr;
     auto kernel = std::make_unique<Kernel>();
     std::vector<VkDescriptorSetLayoutBinding> layout_bindings;
     std::vector<BufferBinding> set_bindings;
@@ -302,14 +307,23 @@ std::vector<gpu::CapsuleInstance> BenchBaselines::read_kernel_capsules() const {
   return read<gpu::CapsuleInstance>(capsules_, std::size_t{characters_} * (joints_ > 0 ? joints_ - 1 : 0));
 }
 
-BaselineTimes BenchBaselines::measure(int frames) {
-  BaselineTimes t;
-  if (joints_ > 0) t.rest_pose_ms = time_dispatch(*kernels_[0], characters_, frames);
-  t.two_bone_ms = time_dispatch(*kernels_[1], chains_, frames);
-  if (joints_ > 0) t.capsule_write_ms = time_dispatch(*kernels_[2], characters_, frames);
+void BenchBaselines::measure_kernels(BaselineTimes& t, int frames) {
+  if (joints_ > 0 && kernels_[0]) t.rest_pose_ms = time_dispatch(*kernels_[0], characters_, frames);
+  if (kernels_[1]) t.two_bone_ms = time_dispatch(*kernels_[1], chains_, frames);
+  if (joints_ > 0 && kernels_[2]) t.capsule_write_ms = time_dispatch(*kernels_[2], characters_, frames);
+}
+
+void BenchBaselines::measure_draws(BaselineTimes& t, int frames) {
+  // The stick figures replace what the capsule kernel wrote (one buffer serves both).
   upload(context_, capsules_, std::as_bytes(std::span(stick_figures_)));
   t.impostor_draw_ms = time_draw(true, frames);
   t.mesh_draw_ms = time_draw(false, frames);
+}
+
+BaselineTimes BenchBaselines::measure(int frames) {
+  BaselineTimes t;
+  measure_kernels(t, frames);
+  measure_draws(t, frames);
   return t;
 }
 

@@ -49,11 +49,18 @@ class BenchBaselines {
   BenchBaselines(const BenchBaselines&) = delete;
   BenchBaselines& operator=(const BenchBaselines&) = delete;
 
+  // Every reference, kernels then draws. A time stays 0 where the reference was not run (a kernel
+  // whose buffers exceed the device's bound storage range, or a kind of more than 32 joints).
   BaselineTimes measure(int frames);
+  // The two halves: after measure_kernels the kernels' output can be read (read_kernel_*);
+  // measure_draws then overwrites the capsule kernel's output with the draws' stick figures.
+  void measure_kernels(BaselineTimes& times, int frames);
+  void measure_draws(BaselineTimes& times, int frames);
   // The image of the last draw measured (the naive mesh): for tests.
   const RenderTarget& target() const { return *target_; }
   // What the rest-pose kernel wrote (world joint positions, w = 1) and the capsule kernel wrote,
-  // after measure(): for the tests that check the bare kernels do the work they are timed for.
+  // after measure_kernels(): for the tests that check the bare kernels do the work they are
+  // timed for.
   std::vector<glm::vec4> read_kernel_joints() const;
   std::vector<gpu::CapsuleInstance> read_kernel_capsules() const;
   // Joints per character of the rest-pose and capsule kernels; 0 when the kind has more than the
@@ -79,7 +86,7 @@ class BenchBaselines {
   Buffer capsules_;
   std::vector<gpu::CapsuleInstance> stick_figures_;
   Buffer frame_buffer_, draw_args_, index_buffer_;
-  std::vector<std::unique_ptr<Kernel>> kernels_;  // rest pose, two-bone, capsule write
+  std::vector<std::unique_ptr<Kernel>> kernels_;  // rest pose, two-bone, capsule write; null: not run
   UniqueHandle<VkDescriptorSetLayout> draw_set_layout_;
   UniqueHandle<VkPipelineLayout> draw_layout_;
   OwnedDescriptorSet draw_set_;

@@ -84,7 +84,7 @@ VkDeviceSize bytes_of(const std::vector<T>& v) {
 CrowdRenderer::CrowdRenderer(Context& context, const retarget::Scene& scene,
                              std::span<const retarget::Character> characters, VkExtent2D extent,
                              CrowdRendererOptions options)
-    : context_(context), scene_(scene), options_(options), motion_(scene), camera_(scene.camera) {
+    : context_(context), scene_(scene), options_(options), motion_(scene_), camera_(scene.camera) {
   character_count_ = static_cast<std::uint32_t>(characters.size());
   // Blocks of CROWD_POSE_GROUP_SIZE characters, a whole number of them per work group (each
   // invocation poses CROWD_POSE_CHARACTERS_PER_INVOCATION characters, one per block).

@@ -137,7 +137,7 @@ class CrowdRenderer {
                            const char* name) const;
 
   Context& context_;
-  retarget::Scene scene_;  // a copy: the caller may change or drop its own
+  retarget::Scene scene_;  // a copy: the caller may change or drop its own (motion_ points into it)
   CrowdRendererOptions options_;
   retarget::CrowdMotion motion_;
   CrowdGpuData data_;

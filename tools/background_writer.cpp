@@ -8,7 +8,17 @@ namespace crowd::tools {
 BackgroundWriter::BackgroundWriter(unsigned workers, std::size_t capacity) : capacity_(capacity) {
   if (workers == 0 || capacity < workers) throw std::invalid_argument("BackgroundWriter: needs workers >= 1 and capacity >= workers");
   threads_.reserve(workers);
-  for (unsigned i = 0; i < workers; ++i) threads_.emplace_back([this] { work(); });
+  try {
+    for (unsigned i = 0; i < workers; ++i) threads_.emplace_back([this] { work(); });
+  } catch (...) {  // a thread that would not start: stop those that did before giving up
+    {
+      std::lock_guard lock(mutex_);
+      stopping_ = true;
+    }
+    changed_.notify_all();
+    for (auto& thread : threads_) thread.join();
+    throw;
+  }
 }
 
 BackgroundWriter::~BackgroundWriter() {

@@ -147,9 +147,11 @@ void add_baselines(nlohmann::json& v, engine::Context& context, const retarget::
     return;
   }
   const auto ratio = [](double a, double b) { return b > 0.0 ? nlohmann::json(a / b) : nlohmann::json(nullptr); };
-  v["baseline_rest_pose_ms"] = t.rest_pose_ms;
-  v["baseline_two_bone_ms"] = t.two_bone_ms;
-  v["baseline_capsule_write_ms"] = t.capsule_write_ms;
+  // 0: the reference was not run (its buffers exceed the bound range, or the kind is too large).
+  const auto time = [](double ms) { return ms > 0.0 ? nlohmann::json(ms) : nlohmann::json(nullptr); };
+  v["baseline_rest_pose_ms"] = time(t.rest_pose_ms);
+  v["baseline_two_bone_ms"] = time(t.two_bone_ms);
+  v["baseline_capsule_write_ms"] = time(t.capsule_write_ms);
   v["baseline_impostor_draw_ms"] = render ? nlohmann::json(t.impostor_draw_ms) : nlohmann::json(nullptr);
   v["baseline_mesh_draw_ms"] = render ? nlohmann::json(t.mesh_draw_ms) : nlohmann::json(nullptr);
   v["ratio_rest_pose_to_bare"] = ratio(v["gpu_rest_pose_ms"].get<double>(), t.rest_pose_ms);

@@ -148,10 +148,10 @@ def goals_table(doc):
 
     for n in (10000, 100000):
         v = point(points, "count", n)
-        r = v and v.get("ratio_compute_to_cpu_all_threads")
+        r = v["gpu_compute_ms_median"] / v["cpu_reference_ms_all_threads"] if v and v["cpu_reference_ms_all_threads"] > 0 else None
         add(f"compute no slower than the CPU reference on all threads, {n:,} characters",
             f'{number(v["gpu_compute_ms_median"])} ms against {number(v["cpu_reference_ms_all_threads"])} ms: {ratio(r)}'
-            if v else "not measured", r is not None and r <= 1.0 if v else None)
+            if r is not None else "not measured", None if r is None else r <= 1.0)
     v = point(points, "count", 10000)
     for key, stage, name in (
             ("ratio_rest_pose_to_bare", "gpu_rest_pose_ms", "rest pose against the bare FK kernel"),
@@ -164,7 +164,7 @@ def goals_table(doc):
             add(f"{name} within 1.5×, 10,000 characters",
                 "the stage reads 0 ms (below what stopping the pass can resolve)", None)
             continue
-        add(f"{name} within 1.5×, 10,000 characters", ratio(r), r is not None and r <= 1.5 if v else None)
+        add(f"{name} within 1.5×, 10,000 characters", ratio(r), None if r is None else r <= 1.5)
     for n in (300, 1000, 10000, 100000):
         v = point(points, "count", n)
         r = v.get("ratio_frame_to_bare_impostors") if v else None
@@ -178,11 +178,14 @@ def goals_table(doc):
         r is not None and r >= 3.0 if r is not None else None)
     capture = doc.get("capture") or []
     if capture:
-        fps = capture[0]["render_alone_frames_per_second"]
-        add("`default.json` at 60 frames/s or more, 1280×720", f"{fps:.1f} frames/s", fps >= 60.0)
-    if v:
+        c = capture[0]
+        fps = c["render_alone_frames_per_second"]
+        add(f'the scene as shipped (`{doc["scene"]}`) at 60 frames/s or more, {c["width"]}×{c["height"]}',
+            f"{fps:.1f} frames/s", fps >= 60.0)
+    size = f'{doc["machine"]["width"]}×{doc["machine"]["height"]}'
+    if v and v["frame_wall_ms_median"] > 0:  # 0: a --no-render run
         fps = 1000.0 / v["frame_wall_ms_median"]
-        add("10,000 characters at 30 frames/s or more, 1280×720", f"{fps:.1f} frames/s", fps >= 30.0)
+        add(f"10,000 characters at 30 frames/s or more, {size}", f"{fps:.1f} frames/s", fps >= 30.0)
     v = point(points, "count", 1000000)
     if v:
         b = v["gpu_bytes_per_character"]

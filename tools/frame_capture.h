@@ -1,7 +1,8 @@
 // A render's frames written as PNG files in the background: each frame's pixels are copied out
 // of the render target and encoded on BackgroundWriter's workers while the next frame renders.
-// At most one frame per worker plus one waiting is held, so memory stays bounded however slow
-// the disk or the encoder; the files are byte for byte what a single thread would write.
+// At most one frame per worker, one waiting and the one being copied in are held, so memory
+// stays bounded however slow the disk or the encoder; the files are byte for byte what a single
+// thread would write.
 #pragma once
 #include <cstdint>
 #include <span>

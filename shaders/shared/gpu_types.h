@@ -241,7 +241,7 @@ struct DriveResultGpu {
 #define CROWD_DRIVE_CASE_MASK 3u
 #define CROWD_DRIVE_DROPPED 4u
 
-// Per subgroup of crowd_pose.comp (work group × subgroups per group + subgroup), summed by the
+// Per subgroup of crowd_pose.comp (character block × subgroups per block + subgroup), summed by the
 // host in index order: values x Σ effector error (m), y max error, z clamped drives, w drives;
 // counts x dropped drives, y missed drives (the effector ends farther than the tolerance from
 // its target), z characters with a non-finite joint, target or error, w the lowest such

@@ -711,11 +711,14 @@ PY
 import csv, json, sys
 doc = json.load(open(sys.argv[1]))
 v = doc["points"][0]["values"]
+# Times of whole passes and draws are positive; a stage's ratio may be 0 (its time is a
+# difference of medians, which reads 0 within the noise of a 50-character crowd).
 for key in ("baseline_rest_pose_ms", "baseline_two_bone_ms", "baseline_capsule_write_ms", "baseline_impostor_draw_ms",
-            "baseline_mesh_draw_ms", "ratio_rest_pose_to_bare", "ratio_pose_instances_to_bare_capsule_write",
-            "ratio_compute_to_cpu_all_threads", "ratio_frame_to_bare_impostors", "ratio_naive_mesh_to_frame",
-            "gpu_bytes_per_character"):
+            "baseline_mesh_draw_ms", "ratio_compute_to_cpu_all_threads", "ratio_frame_to_bare_impostors",
+            "ratio_naive_mesh_to_frame", "gpu_bytes_per_character"):
     assert isinstance(v.get(key), (int, float)) and v[key] > 0, (key, v.get(key))
+for key in ("ratio_rest_pose_to_bare", "ratio_ik_to_bare_two_bone", "ratio_pose_instances_to_bare_capsule_write"):
+    assert isinstance(v.get(key), (int, float)) and v[key] >= 0, (key, v.get(key))
 capture = doc["capture"]
 assert [c["frames"] for c in capture] == [3], capture
 c = capture[0]

@@ -25,9 +25,11 @@ TEST(BenchBaselines, KernelsComputeTheRestPoseAndItsCapsules) {
     const retarget::Scene scene = test::default_scene_with(70);  // not a multiple of the group size
     const auto characters = retarget::generate_crowd(scene.characters, scene.seed, scene.motion);
     BenchBaselines baselines(*context, scene, characters, 140, {160, 90});
-    const BaselineTimes times = baselines.measure(2);
+    BaselineTimes times;
+    baselines.measure_kernels(times, 2);
     EXPECT_GT(times.rest_pose_ms, 0.0);
-    EXPECT_GT(times.impostor_draw_ms, 0.0);
+    EXPECT_GT(times.two_bone_ms, 0.0);
+    EXPECT_GT(times.capsule_write_ms, 0.0);
 
     const auto& skeleton = scene.characters.kinds.front().skeleton;
     const auto rest = skeleton.rest_positions();  // scale 1: the kernel's bone scales are all 1
@@ -44,12 +46,18 @@ TEST(BenchBaselines, KernelsComputeTheRestPoseAndItsCapsules) {
       }
     const auto capsules = baselines.read_kernel_capsules();
     ASSERT_EQ(capsules.size(), characters.size() * (rest.size() - 1));
-    const std::size_t last = characters.size() - 1, bone = rest.size() - 2;  // the last character's last bone
-    const auto& capsule = capsules[last * (rest.size() - 1) + bone];
-    const glm::vec4 parent = joints[last * rest.size() + static_cast<std::size_t>(skeleton.joints[bone + 1].parent)];
-    const glm::vec4 child = joints[last * rest.size() + bone + 1];
-    EXPECT_FLOAT_EQ(capsule.a.x, parent.x);
-    EXPECT_FLOAT_EQ(capsule.b.y, child.y);
+    for (const std::size_t c : {std::size_t{0}, characters.size() - 1})  // the first and last characters
+      for (std::size_t bone = 0; bone + 1 < rest.size(); ++bone) {
+        const auto& capsule = capsules[c * (rest.size() - 1) + bone];
+        const glm::vec4 parent = joints[c * rest.size() + static_cast<std::size_t>(skeleton.joints[bone + 1].parent)];
+        const glm::vec4 child = joints[c * rest.size() + bone + 1];
+        ASSERT_EQ(glm::vec3(capsule.a), glm::vec3(parent)) << "character " << c << " bone " << bone;
+        ASSERT_EQ(glm::vec3(capsule.b), glm::vec3(child)) << "character " << c << " bone " << bone;
+      }
+
+    baselines.measure_draws(times, 2);
+    EXPECT_GT(times.impostor_draw_ms, 0.0);
+    EXPECT_GT(times.mesh_draw_ms, 0.0);
 
     // The last draw measured, the naive mesh, covered part of the image with characters.
     const auto pixels = baselines.target().pixels();

@@ -153,16 +153,18 @@ def goals_table(doc):
             f'{number(v["gpu_compute_ms_median"])} ms against {number(v["cpu_reference_ms_all_threads"])} ms: {ratio(r)}'
             if r is not None else "not measured", None if r is None else r <= 1.0)
     v = point(points, "count", 10000)
-    for key, stage, name in (
-            ("ratio_rest_pose_to_bare", "gpu_rest_pose_ms", "rest pose against the bare FK kernel"),
-            ("ratio_ik_to_bare_two_bone", "gpu_ik_ms", "IK against the bare two-bone kernel"),
-            ("ratio_pose_instances_to_bare_capsule_write", "gpu_pose_instances_ms",
+    for key, stage, bare, name in (
+            ("ratio_rest_pose_to_bare", "gpu_rest_pose_ms", "baseline_rest_pose_ms", "rest pose against the bare FK kernel"),
+            ("ratio_ik_to_bare_two_bone", "gpu_ik_ms", "baseline_two_bone_ms", "IK against the bare two-bone kernel"),
+            ("ratio_pose_instances_to_bare_capsule_write", "gpu_pose_instances_ms", "baseline_capsule_write_ms",
              "pose + instances against the bare capsule write")):
         r = v.get(key) if v else None
-        if v and v[stage] <= 0.0:
-            # A difference of medians at or below 0: the stage is too small for this way of timing it.
+        if v and (v[stage] <= 0.0 or (r is not None and r < 0.5)):
+            # The bare kernel does only part of the stage's work, so a stage that reads less than half
+            # of it is a difference of medians lost in the noise: too small to time by stopping the pass.
             add(f"{name} within 1.5×, 10,000 characters",
-                "the stage reads 0 ms (below what stopping the pass can resolve)", None)
+                f"the stage reads {number(v[stage])} ms against the bare kernel's {number(v.get(bare))} ms: "
+                "below what stopping the pass can resolve", None)
             continue
         add(f"{name} within 1.5×, 10,000 characters", ratio(r), None if r is None else r <= 1.5)
     for n in (300, 1000, 10000, 100000):

@@ -286,16 +286,8 @@ double BenchBaselines::time_draw(bool impostors, int frames) {
 template <typename T>
 std::vector<T> BenchBaselines::read(const Buffer& buffer, std::size_t count) const {
   std::vector<T> values(count);
-  if (count == 0) return values;
-  Buffer readback(context_, count * sizeof(T), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback, "baseline.readback");
-  OneTimeCommands commands(context_, "baseline.readback");
-  memory_barrier(commands.get(), {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
-                 {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
-  const VkBufferCopy region{0, 0, count * sizeof(T)};
-  vkCmdCopyBuffer(commands.get(), buffer.get(), readback.get(), 1, &region);
-  copies_to_host_barrier(commands.get());
-  commands.submit_and_wait();
-  std::memcpy(values.data(), readback.mapped(), count * sizeof(T));
+  Buffer readback;
+  download(context_, buffer, 0, std::as_writable_bytes(std::span(values)), readback, "baseline.readback");
   return values;
 }
 

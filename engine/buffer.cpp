@@ -83,4 +83,19 @@ void upload(const Context& context, Buffer& destination, std::span<const std::by
   commands.submit_and_wait();
 }
 
+void download(const Context& context, const Buffer& source, VkDeviceSize offset, std::span<std::byte> out,
+              Buffer& readback, const std::string& debug_name) {
+  if (out.empty()) return;
+  if (readback.size() < out.size())
+    readback = Buffer(context, out.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback, debug_name);
+  OneTimeCommands commands(context, debug_name);
+  memory_barrier(commands.get(), {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
+                 {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+  const VkBufferCopy region{offset, 0, out.size()};
+  vkCmdCopyBuffer(commands.get(), source.get(), readback.get(), 1, &region);
+  copies_to_host_barrier(commands.get());
+  commands.submit_and_wait();
+  std::memcpy(out.data(), readback.mapped(), out.size());
+}
+
 }  // namespace crowd::engine

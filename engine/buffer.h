@@ -45,4 +45,10 @@ class Buffer {
 // Only for set-up, never per frame.
 void upload(const Context& context, Buffer& destination, std::span<const std::byte> bytes);
 
+// Copies out.size() bytes from `source` at `offset` into `out`, through `readback` (grown to fit
+// when too small, then kept by the caller so repeated reads do not allocate), after every earlier
+// shader write. Waits for the copy.
+void download(const Context& context, const Buffer& source, VkDeviceSize offset, std::span<std::byte> out,
+              Buffer& readback, const std::string& debug_name);
+
 }  // namespace crowd::engine

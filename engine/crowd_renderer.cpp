@@ -358,17 +358,7 @@ template <typename T>
 std::vector<T> CrowdRenderer::read_back(const Buffer& buffer, Buffer& readback, std::uint64_t first,
                                         std::uint64_t count, const char* name) const {
   std::vector<T> values(count);
-  const VkDeviceSize bytes = count * sizeof(T);
-  if (bytes == 0) return values;
-  if (readback.size() < bytes) readback = Buffer(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback, name);
-  OneTimeCommands commands(context_, name);
-  memory_barrier(commands.get(), {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
-                 {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
-  const VkBufferCopy region{first * sizeof(T), 0, bytes};
-  vkCmdCopyBuffer(commands.get(), buffer.get(), readback.get(), 1, &region);
-  copies_to_host_barrier(commands.get());
-  commands.submit_and_wait();
-  std::memcpy(values.data(), readback.mapped(), bytes);
+  download(context_, buffer, first * sizeof(T), std::as_writable_bytes(std::span(values)), readback, name);
   return values;
 }
 

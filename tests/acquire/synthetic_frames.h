@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "acquire/frame_sequence.h"
+#include "tests/support/scratch_folder.h"
 
 namespace crowd::test {
 
@@ -61,12 +62,5 @@ inline std::vector<cv::Point2d> circle_path(cv::Point2d centre, double radius, i
   return path;
 }
 
-// A fresh, empty folder under the system's temporary directory.
-inline std::filesystem::path scratch_folder(const std::string& name) {
-  const auto folder = std::filesystem::temp_directory_path() / ("crowd-acquire-test-" + name);
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  return folder;
-}
 
 }  // namespace crowd::test

@@ -12,6 +12,7 @@
 #include "assets/kind_assets.h"
 #include "retarget/scene.h"
 #include "tests/assets/bvh_test_files.h"
+#include "tests/support/scratch_folder.h"
 
 namespace crowd::assets {
 namespace {
@@ -101,7 +102,7 @@ TEST_F(BvhKind, ErrorsNameTheFieldAndTheFile) {
   EXPECT_THAT(error(R"({"skeleton": "bvh:mocap/cmu_13_26_direct_traffic_wave.bvh", "units": -1})"),
               HasSubstr("characters.kinds[0].units"));
   // A malformed BVH: the scene's field, then the file's line.
-  const fs::path bad = fs::temp_directory_path() / "crowd_bvh_kind_test_bad.bvh";
+  const fs::path bad = crowd::test::scratch_folder() / "bad.bvh";
   std::string text = testing::motionbuilder_bvh();
   text.resize(text.find("MOTION"));
   { std::ofstream(bad) << text << "MOTION\r\nFrames: 1\r\nFrame Time: 0.1\r\n1 2\r\n"; }

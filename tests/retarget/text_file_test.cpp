@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "retarget/input_error.h"
+#include "tests/support/scratch_folder.h"
 
 namespace crowd::retarget {
 namespace {
@@ -19,12 +20,7 @@ using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 namespace fs = std::filesystem;
 
-fs::path scratch() {
-  const fs::path folder = fs::temp_directory_path() / "crowd-text-file-test";
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
+fs::path scratch() { return crowd::test::scratch_folder(); }
 
 TEST(TextFile, ReadsARegularFileWhole) {
   const fs::path path = scratch() / "curve.csv";

@@ -16,6 +16,7 @@
 #include "retarget/vectorize.h"
 #include "retarget/physical_limits.h"
 #include "tests/retarget/curve_shapes.h"
+#include "tests/support/scratch_folder.h"
 
 namespace crowd::retarget {
 namespace {
@@ -183,7 +184,7 @@ TEST(VectorCurveJson, WriterRefusesACurveThatWouldNotReadBack) {
 }
 
 TEST(VectorCurveJson, LoadsFromAFileAndNamesAMissingOne) {
-  const auto path = std::filesystem::temp_directory_path() / "vector_curve_json_test.json";
+  const auto path = crowd::test::scratch_folder() / "vector_curve_json_test.json";
   std::mt19937 random(5);
   const VectorCurve curve = random_curve(random, 3, true);
   {

@@ -18,6 +18,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # PNG encoding of captured frames (engine/png_file.cpp): libspng, one call per image at zlib level 1
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+# CRC-32 of the files a render shard writes (tools/file_checksum.cpp)
+find_package(ZLIB REQUIRED)
 # The viewer (engine/viewer): window and HUD.
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

@@ -22,10 +22,15 @@ add_library(crowd_cli STATIC
   frame_range.cpp
   frame_statistics.cpp
   error_text.cpp
+  file_checksum.cpp
   interruption.cpp
   output_folder.cpp
   output_paths.cpp
   pose_dump.cpp
+  merge_command.cpp
+  render_stats.cpp
+  shard.cpp
+  shard_manifest.cpp
   reach_tally.cpp
   progress.cpp
   video_encoder.cpp
@@ -33,7 +38,7 @@ add_library(crowd_cli STATIC
 target_include_directories(crowd_cli PUBLIC "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(crowd_cli
   PUBLIC crowd_engine crowd_viewer crowd_retarget crowd_acquire crowd_assets CLI11::CLI11
-  PRIVATE nlohmann_json::nlohmann_json crowd_warnings)
+  PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB crowd_warnings)
 
 add_executable(crowd crowd_main.cpp)
 target_link_libraries(crowd PRIVATE crowd_cli crowd_warnings)

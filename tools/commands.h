@@ -24,5 +24,6 @@ Command add_info_command(CLI::App& app);
 Command add_curve_command(CLI::App& app);
 Command add_view_command(CLI::App& app);
 Command add_acquire_command(CLI::App& app);
+Command add_merge_command(CLI::App& app);
 
 }  // namespace crowd::tools

@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   app.footer("Run `crowd COMMAND --help` for a command's options. Scene format: scenes/README.md.");
   const std::vector<Command> commands = {add_render_command(app), add_view_command(app), add_bench_command(app),
                                          add_curve_command(app), add_acquire_command(app),
-                                         add_info_command(app)};
+                                         add_merge_command(app), add_info_command(app)};
 
   try {
     app.parse(argc, argv);

@@ -40,11 +40,12 @@ std::string case_name(const gpu::DriveResultGpu& r) {
 
 }  // namespace
 
-PoseDump::PoseDump(std::filesystem::path path, const retarget::Scene& scene)
+PoseDump::PoseDump(std::filesystem::path path, const retarget::Scene& scene, std::size_t first_character)
     : path_(std::move(path)),
       temporary_(engine::temporary_name(path_)),
       scene_(scene),
-      motion_(std::make_unique<retarget::CrowdMotion>(scene)) {
+      motion_(std::make_unique<retarget::CrowdMotion>(scene)),
+      first_character_(first_character) {
   csv_ = path_.extension() == ".csv";
   // Before the first frame, not after the last: a dump that could not replace its path fails now.
   try {
@@ -84,7 +85,8 @@ void PoseDump::write_frame(int frame, std::span<const retarget::Character> chara
     std::string quoted = "\"";
     for (const char ch : kind.name) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
     quoted += '"';
-    const std::string prefix = std::to_string(frame) + "," + std::to_string(c) + "," + quoted + ",";
+    const std::string index = std::to_string(first_character_ + c);
+    const std::string prefix = std::to_string(frame) + "," + index + "," + quoted + ",";
     line.clear();
     if (csv_) {
       for (std::size_t j = 0; j < joint_count; ++j) {
@@ -114,7 +116,7 @@ void PoseDump::write_frame(int frame, std::span<const retarget::Character> chara
         line += ",,,,\n";
       }
     } else {
-      line += "{\"frame\":" + std::to_string(frame) + ",\"character\":" + std::to_string(c) + ",\"kind\":" +
+      line += "{\"frame\":" + std::to_string(frame) + ",\"character\":" + index + ",\"kind\":" +
               nlohmann::json(kind.name).dump() + ",\"joints\":[";
       for (std::size_t j = 0; j < joint_count; ++j) {
         line += j ? ",[" : "[";

@@ -25,7 +25,9 @@ namespace crowd::tools {
 class PoseDump {
  public:
   // Opens the temporary file; throws engine::OutputError naming FILE when it cannot.
-  PoseDump(std::filesystem::path path, const retarget::Scene& scene);
+  // `first_character`: the crowd index of the first character written (a character shard's
+  // first), so that the dump numbers characters as the whole crowd does.
+  PoseDump(std::filesystem::path path, const retarget::Scene& scene, std::size_t first_character = 0);
   ~PoseDump();  // without commit(): removes the temporary file
   PoseDump(const PoseDump&) = delete;
   PoseDump& operator=(const PoseDump&) = delete;
@@ -44,6 +46,7 @@ class PoseDump {
   const retarget::Scene& scene_;
   std::unique_ptr<retarget::CrowdMotion> motion_;
   std::vector<assets::CharacterPoser> posers_;  // per character, made at the first frame
+  std::size_t first_character_ = 0;
   bool csv_ = false;
   bool committed_ = false;
   std::ofstream out_;

@@ -5,10 +5,11 @@
 namespace crowd::tools {
 
 ReachTally::ReachTally(const retarget::Scene& scene, std::span<const retarget::Character> characters,
-                       const engine::CrowdGpuData& data)
+                       const engine::CrowdGpuData& data, std::size_t first_character)
     : scene_(scene),
       characters_(characters),
       data_(data),
+      first_character_(first_character),
       tolerance_(scene.motion.tolerance),
       kinds_(scene.characters.kinds.size()),
       drives_(data.drive_count) {}
@@ -55,7 +56,7 @@ nlohmann::json ReachTally::to_json() const {
       const Counts& counts = drives_[d];
       const retarget::FitReport* fit = data_.fits.empty() ? nullptr : &data_.fits[d];
       if (!counts.clamped && !counts.dropped && !counts.missed && !(fit && fit->changed)) continue;
-      nlohmann::json entry = {{"character", c},
+      nlohmann::json entry = {{"character", first_character_ + c},
                               {"kind", scene_.characters.kinds[static_cast<std::size_t>(characters_[c].kind)].name},
                               {"drive", d - first},
                               {"frames", counts.targets},

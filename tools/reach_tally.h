@@ -18,8 +18,10 @@ namespace crowd::tools {
 
 class ReachTally {
  public:
+  // `first_character`: the crowd index of characters[0] (a character shard's first), as the
+  // per-character entries name them.
   ReachTally(const retarget::Scene& scene, std::span<const retarget::Character> characters,
-             const engine::CrowdGpuData& data);
+             const engine::CrowdGpuData& data, std::size_t first_character = 0);
 
   // One frame's drive results, as CrowdRenderer::read_drive_results gives them.
   void add_frame(std::span<const gpu::DriveResultGpu> drives);
@@ -35,6 +37,7 @@ class ReachTally {
   const retarget::Scene& scene_;
   std::span<const retarget::Character> characters_;
   const engine::CrowdGpuData& data_;
+  std::size_t first_character_;
   float tolerance_;
   std::vector<Counts> kinds_;
   std::vector<Counts> drives_;  // per drive of every character (data.characters[c].first_drive)

@@ -37,9 +37,15 @@
 #include "tools/output_folder.h"
 #include "tools/interruption.h"
 #include "tools/output_paths.h"
+#include "tools/file_checksum.h"
+#include "tools/frame_files.h"
 #include "tools/pose_dump.h"
 #include "tools/progress.h"
 #include "tools/reach_tally.h"
+#include "tools/render_stats.h"
+#include "tools/shard.h"
+#include "tools/shard_manifest.h"
+#include "tools/version.h"
 #include "tools/video_encoder.h"
 
 namespace crowd::tools {
@@ -55,21 +61,11 @@ struct RenderOptions {
   std::string dump_poses;
   std::string video;
   std::string curve;  // empty: the scene's
+  std::string shard;  // "I/N"; empty: the whole job
+  std::string shard_by = "frames";
   AnimationExportOptions exports;
   GpuOptions gpu;
 };
-
-struct FrameRecord {
-  int frame = 0;
-  double wall_ms = 0.0;
-  engine::FrameResult gpu;
-};
-
-std::string frame_file_name(int frame) {
-  char name[32];
-  std::snprintf(name, sizeof(name), kFrameFilePattern, frame);
-  return name;
-}
 
 retarget::Scene load_and_override(const RenderOptions& options) {
   retarget::Scene scene = options.scene.empty() ? retarget::builtin_scene("default") : retarget::load_scene(options.scene);
@@ -103,82 +99,15 @@ retarget::Scene load_and_override(const RenderOptions& options) {
   return scene;
 }
 
-// Steady-state figures leave out the first frame, which pays for lavapipe's shader compilation
-// at the first draw (when there is more than one frame).
-struct Summary {
-  double median_wall_ms = 0.0;
-  double p95_wall_ms = 0.0;
-  double median_compute_ms = 0.0;
-  double median_render_ms = 0.0;
-  double first_wall_ms = 0.0;
-  double mean_error = 0.0;        // over every solved chain of every frame (m)
-  double max_error = 0.0;
-  double clamped_fraction = 0.0;
-  double dropped_fraction = 0.0;
-  std::uint64_t missed = 0;       // targets the solver ended farther than the tolerance from
-  std::size_t frames_measured = 0;
-};
-
-Summary summarize(const std::vector<FrameRecord>& records) {
-  Summary summary;
-  if (records.empty()) return summary;
-  summary.first_wall_ms = records.front().wall_ms;
-  const std::size_t skip = records.size() > 1 ? 1 : 0;
-  std::vector<double> wall, compute, render;
-  for (std::size_t i = skip; i < records.size(); ++i) {
-    wall.push_back(records[i].wall_ms);
-    compute.push_back(records[i].gpu.compute_ms);
-    render.push_back(records[i].gpu.render_ms);
-  }
-  summary.median_wall_ms = median(wall);
-  summary.p95_wall_ms = percentile(wall, 0.95);
-  summary.median_compute_ms = median(compute);
-  summary.median_render_ms = median(render);
-  summary.frames_measured = wall.size();
-  double error_sum = 0.0, clamped = 0.0, dropped = 0.0, drives = 0.0;
-  for (const auto& r : records) {
-    error_sum += r.gpu.mean_error * static_cast<double>(r.gpu.drives);
-    clamped += r.gpu.clamped_fraction * static_cast<double>(r.gpu.drives);
-    dropped += r.gpu.dropped_fraction * static_cast<double>(r.gpu.drives);
-    drives += static_cast<double>(r.gpu.drives);
-    summary.max_error = std::max(summary.max_error, r.gpu.max_error);
-    summary.missed += r.gpu.missed;
-  }
-  if (drives > 0.0) {
-    summary.mean_error = error_sum / drives;
-    summary.clamped_fraction = clamped / drives;
-    summary.dropped_fraction = dropped / drives;
-  }
-  return summary;
-}
-
 nlohmann::json stats_json(const retarget::Scene& scene, const engine::Context& context,
-                          const engine::CrowdRenderer& renderer, const std::vector<FrameRecord>& records,
-                          const Summary& summary, const ReachTally& reach, double capture_seconds,
-                          double total_seconds) {
+                          const engine::CrowdRenderer& renderer, const std::vector<FrameStats>& records,
+                          const ReachTally& reach, double capture_seconds, double total_seconds) {
   nlohmann::json frames = nlohmann::json::array();
-  for (const auto& r : records)
-    frames.push_back({{"frame", r.frame},
-                      {"wall_ms", r.wall_ms},
-                      {"gpu_compute_ms", r.gpu.compute_ms},
-                      {"gpu_render_ms", r.gpu.render_ms},
-                      {"characters_drawn", r.gpu.visible_characters},
-                      {"characters_coarse", r.gpu.coarse_characters},
-                      {"characters_distant", r.gpu.distant_characters},
-                      {"characters_skinned", r.gpu.skinned_characters},
-                      {"capsules_drawn", r.gpu.capsules_drawn},
-                      {"triangles_drawn", r.gpu.triangles},
-                      {"chains_solved", r.gpu.drives},
-                      {"mean_effector_error_m", r.gpu.mean_error},
-                      {"max_effector_error_m", r.gpu.max_error},
-                      {"clamped_fraction", r.gpu.clamped_fraction},
-                      {"dropped_fraction", r.gpu.dropped_fraction},
-                      {"missed_targets", r.gpu.missed}});
+  for (const auto& r : records) frames.push_back(to_json(r));
   nlohmann::json kinds = nlohmann::json::array();
   for (const auto& kind : scene.characters.kinds)
     kinds.push_back({{"name", kind.name}, {"joints", kind.skeleton.joints.size()}, {"chain", kind.chain},
                      {"mirror_chain", kind.mirror_chain}});
-  nlohmann::json reach_json = reach.to_json();
   const auto& facts = context.facts();
   return {{"scene", scene.name},
           {"seed", scene.seed},
@@ -186,31 +115,13 @@ nlohmann::json stats_json(const retarget::Scene& scene, const engine::Context& c
           {"driver", facts.driver_name + " " + facts.driver_info},
           {"width", scene.render.width},
           {"height", scene.render.height},
-          {"characters", scene.characters.count},
+          {"characters", renderer.data().characters.size()},
           {"kinds", kinds},
           {"curve", scene.motion.enabled ? nlohmann::json(scene.motion.curve_source) : nlohmann::json(nullptr)},
           {"capsules_max", renderer.data().bone_count},
           {"validation", context.validation_enabled()},
-          {"summary",
-           {{"frames", records.size()},
-            {"frames_measured", summary.frames_measured},
-            {"note", "medians and p95 leave out the first frame (shader compilation) when there are several"},
-            {"first_frame_wall_ms", summary.first_wall_ms},
-            {"median_wall_ms", summary.median_wall_ms},
-            {"p95_wall_ms", summary.p95_wall_ms},
-            {"median_gpu_compute_ms", summary.median_compute_ms},
-            {"median_gpu_render_ms", summary.median_render_ms},
-            {"mean_effector_error_m", summary.mean_error},
-            {"max_effector_error_m", summary.max_error},
-            {"clamped_fraction", summary.clamped_fraction},
-            {"dropped_fraction", summary.dropped_fraction},
-            {"missed_targets", summary.missed},
-            {"missed_note", "a target is missed when the solved effector ends farther than motion.tolerance from it"},
-            {"capture_seconds", capture_seconds},
-            {"capture_note", "from the first frame's start until every frame's PNG is written (encoding overlaps rendering)"},
-            {"capture_frames_per_second", capture_seconds > 0.0 ? static_cast<double>(records.size()) / capture_seconds : 0.0},
-            {"total_seconds", total_seconds}}},
-          {"reach", reach_json},
+          {"summary", summary_json(summarize(records), records.size(), capture_seconds, total_seconds)},
+          {"reach", reach.to_json()},
           {"frames", frames}};
 }
 
@@ -218,14 +129,6 @@ nlohmann::json stats_json(const retarget::Scene& scene, const engine::Context& c
 bool video_in_folder(const std::string& video) {
   const std::filesystem::path path = video;
   return path.is_relative() && !path.has_parent_path();
-}
-
-// The names a render writes into its output folder (and owns there: see OutputFolder::commit).
-bool is_frame_file_name(const std::string& name) {
-  constexpr std::string_view prefix = "frame_", suffix = ".png";
-  if (name.size() <= prefix.size() + suffix.size() || !name.starts_with(prefix) || !name.ends_with(suffix)) return false;
-  const std::string_view digits = std::string_view(name).substr(prefix.size(), name.size() - prefix.size() - suffix.size());
-  return digits.find_first_not_of("0123456789") == std::string_view::npos;
 }
 
 // Every output path, before the first frame: each may replace only a regular file, none is one of
@@ -266,7 +169,64 @@ void check_render_outputs(const RenderOptions& options, const OutputFolder& outp
   }
 }
 
-void render_scene(const retarget::Scene& scene, const RenderOptions& options,
+// What a shard's manifest says about the job it is part of: everything that changes the output,
+// so that merge refuses shards of different jobs. The scene and curve files by checksum (their
+// paths may differ between machines), what they load into the crowd's kinds and curve by the
+// checksum of the packed data, and the options.
+nlohmann::json shard_job(const retarget::Scene& scene, const RenderOptions& options, const Shard& shard,
+                         const engine::CrowdGpuData& data, int character_count) {
+  const auto file_crc = [](const std::string& path) -> nlohmann::json {
+    if (path.empty()) return nullptr;
+    return checksum_text(checksum_file(path).crc32);
+  };
+  const auto bytes = [](const auto& values) {
+    return std::string_view(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(values[0]));
+  };
+  std::uint32_t crc = crc32_update(0, bytes(data.skeleton));
+  crc = crc32_update(crc, bytes(data.kinds));
+  crc = crc32_update(crc, bytes(data.chain_joints));
+  crc = crc32_update(crc, bytes(data.curve));
+  crc = crc32_update(crc, std::string_view(reinterpret_cast<const char*>(&data.motion), sizeof(data.motion)));
+  return {{"crowd_version", CROWD_VERSION},
+          {"scene", scene.name},
+          {"scene_file_crc32", options.scene.empty() ? nlohmann::json("built-in") : file_crc(options.scene)},
+          {"curve_file_crc32", file_crc(options.curve)},
+          {"kinds_and_curve_crc32", checksum_text(crc)},
+          {"seed", scene.seed},
+          {"frames", {scene.render.first_frame, scene.render.last_frame}},
+          {"size", {scene.render.width, scene.render.height}},
+          {"fps", scene.render.fps},
+          {"characters", character_count},
+          {"shards", shard.count},
+          {"shard_by", to_string(shard.by)},
+          {"dump_poses", options.dump_poses.empty() ? nlohmann::json(nullptr) : nlohmann::json(options.dump_poses)},
+          {"video", options.video.empty() ? nlohmann::json(nullptr) : nlohmann::json(options.video)}};
+}
+
+// What a shard may not do, refused before any work: it writes only into its own folder, so files
+// are bare names placed there, and what needs the whole job (a video, exports) is merge's or a
+// single run's.
+void check_shard_options(const RenderOptions& options, const Shard& shard) {
+  const std::string where = "--shard " + options.shard;
+  if (!options.dump_poses.empty() && std::filesystem::path(options.dump_poses).has_parent_path())
+    throw retarget::InputError("--dump-poses " + options.dump_poses + ": with " + where +
+                               " the dump goes into the shard's folder; give a bare file name (e.g. poses.csv)");
+  if (!options.video.empty()) {
+    if (!video_in_folder(options.video))
+      throw retarget::InputError("--video " + options.video + ": with " + where +
+                                 " the video is made by crowd merge in the output folder; give a bare file name");
+    if (shard.by == ShardBy::Characters)
+      throw retarget::InputError("--video " + options.video + ": character shards render no frames (each draws only "
+                                 "part of the crowd); shard by frames for a video");
+  }
+  if (options.dump_poses == kManifestName)
+    throw retarget::InputError("--dump-poses " + options.dump_poses + ": is the shard's manifest; name the dump otherwise");
+  if (options.exports.any() || !options.exports.characters.empty())
+    throw retarget::InputError(where + ": --export-bvh, --export-gltf and --export-characters are not merged across "
+                               "shards; export from a single run (--export-characters picks a range of characters)");
+}
+
+void render_scene(const retarget::Scene& scene, const RenderOptions& options, const std::optional<Shard>& shard,
                   std::shared_ptr<engine::ValidationLog> log, std::chrono::steady_clock::time_point started) {
   // Everything that can be refused is refused before any work: a missing ffmpeg, no device, a
   // crowd too large for it, an output folder that cannot be written.
@@ -278,38 +238,62 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
                                  ": ffmpeg is not installed (Debian: sudo apt-get install ffmpeg); without "
                                  "--video the PNG frames are written as usual");
   }
+  // A shard takes its part of the frames, or of the characters (and writes no frames: a picture
+  // of part of a crowd is not part of the picture).
+  int first_frame = scene.render.first_frame, last_frame = scene.render.last_frame;
+  IndexRange character_part{0, scene.characters.count};
+  retarget::Scene shard_scene = scene;
+  if (shard && shard->by == ShardBy::Frames) {
+    const IndexRange part = shard_part(*shard, first_frame, last_frame - first_frame + 1);
+    first_frame = part.first;
+    last_frame = part.first + part.count - 1;
+  } else if (shard) {
+    character_part = shard_part(*shard, 0, scene.characters.count);
+    shard_scene.overlays.characters.clear();  // crowd indices; the shard's renderer numbers from 0
+  }
+  const bool write_frames = !shard || shard->by == ShardBy::Frames;
   auto context = open_context(options.gpu, std::move(log));
-  const auto characters = retarget::generate_crowd(scene.characters, scene.seed, scene.motion);
+  const auto crowd = retarget::generate_crowd(scene.characters, scene.seed, scene.motion);
+  const std::span<const retarget::Character> characters =
+      std::span(crowd).subspan(static_cast<std::size_t>(character_part.first), static_cast<std::size_t>(character_part.count));
   const VkExtent2D extent{static_cast<std::uint32_t>(scene.render.width), static_cast<std::uint32_t>(scene.render.height)};
-  engine::CrowdRenderer renderer(*context, scene, characters, extent);
-  OutputFolder output(options.output);
-  check_render_outputs(options, output);
+  engine::CrowdRenderer renderer(*context, shard_scene, characters, extent);
+  const std::filesystem::path folder =
+      shard ? std::filesystem::path(options.output) / shard_folder_name(shard->index, shard->count) : std::filesystem::path(options.output);
+  OutputFolder output(folder);
+  RenderOptions checked = options;
+  if (shard && !options.dump_poses.empty()) checked.dump_poses = (folder / options.dump_poses).string();
+  if (shard) checked.video.clear();  // merge makes it
+  check_render_outputs(checked, output);
   std::unique_ptr<PoseDump> dump;
-  if (!options.dump_poses.empty()) dump = std::make_unique<PoseDump>(options.dump_poses, scene);
+  if (!checked.dump_poses.empty())
+    dump = std::make_unique<PoseDump>(checked.dump_poses, scene, static_cast<std::size_t>(character_part.first));
   std::unique_ptr<AnimationExport> exports;
   if (options.exports.any() || !options.exports.characters.empty())
-    exports = std::make_unique<AnimationExport>(options.exports, scene, characters, output);
+    exports = std::make_unique<AnimationExport>(options.exports, scene, crowd, output);
 
-  const int frame_count = scene.render.last_frame - scene.render.first_frame + 1;
-  ReachTally reach(scene, characters, renderer.data());
+  const int frame_count = last_frame - first_frame + 1;
+  ReachTally reach(scene, characters, renderer.data(), static_cast<std::size_t>(character_part.first));
   Progress progress("rendering", frame_count);
-  std::vector<FrameRecord> records;
+  std::vector<FrameStats> records;
+  std::vector<std::string> written;  // the shard's files, for its manifest
   // Declared after `output`, so an interrupted run stops its encoders before the staging goes.
   FrameCapture capture(output, extent.width, extent.height);
   const auto capture_start = std::chrono::steady_clock::now();
-  for (int frame = scene.render.first_frame; frame <= scene.render.last_frame; ++frame) {
+  for (int frame = first_frame; frame <= last_frame; ++frame) {
     throw_if_interrupted();
     const auto frame_start = std::chrono::steady_clock::now();
-    FrameRecord record;
-    record.frame = frame;
-    record.gpu = renderer.render_frame(frame);
-    if (record.gpu.non_finite_characters > 0)
+    const engine::FrameResult gpu = renderer.render_frame(frame);
+    if (gpu.non_finite_characters > 0)
       throw std::runtime_error("frame " + std::to_string(frame) + ", character " +
-                               std::to_string(record.gpu.first_non_finite) + ": the GPU solve gave a non-finite joint "
-                               "position, target or error (" + std::to_string(record.gpu.non_finite_characters) +
-                               " characters in this frame); nothing was written");
-    record.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
-    capture.add(frame_file_name(frame), renderer.target().pixels());
+                               std::to_string(static_cast<std::int64_t>(character_part.first) + gpu.first_non_finite) +
+                               ": the GPU solve gave a non-finite joint position, target or error (" +
+                               std::to_string(gpu.non_finite_characters) + " characters in this frame); nothing was written");
+    const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
+    if (write_frames) {
+      capture.add(frame_file_name(frame), renderer.target().pixels());
+      written.push_back(frame_file_name(frame));
+    }
     if (scene.motion.enabled) {
       const auto drive_results = renderer.read_drive_results();
       reach.add_frame(drive_results);
@@ -318,33 +302,56 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
     } else if (dump) {
       dump->write_frame(frame, characters, renderer.data().characters, renderer.read_joint_positions(), {});
     }
-    records.push_back(record);
+    records.push_back(frame_stats(frame, wall_ms, gpu));
     progress.advance(static_cast<int>(records.size()));
   }
   capture.finish();
   const double capture_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - capture_start).count();
   progress.finish();
-  if (ffmpeg) {
+  if (ffmpeg && !shard) {
     const std::filesystem::path video = options.video;
     std::fprintf(stderr, "encoding %s with ffmpeg\n", video.string().c_str());
-    encode_video(*ffmpeg, output.staged(""), scene.render.first_frame, frame_count, scene.render.fps,
+    encode_video(*ffmpeg, output.staged(""), first_frame, frame_count, scene.render.fps,
                  video_in_folder(options.video) ? output.staged(video.string()) : video, "--video " + options.video);
   }
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const Summary summary = summarize(records);
-  const std::string stats = stats_json(scene, *context, renderer, records, summary, reach, capture_seconds, seconds).dump(2) + "\n";
+  const std::string stats = stats_json(scene, *context, renderer, records, reach, capture_seconds, seconds).dump(2) + "\n";
   output.write_staged([&] { engine::write_file_atomically(output.staged("stats.json"), stats); });
+  written.push_back("stats.json");
   throw_if_interrupted();  // the last moment at which nothing has been moved into place
+  // A shard's old manifest goes before its files are replaced: a run killed between the two
+  // leaves a shard that merge calls incomplete, not one whose manifest describes other files.
+  if (shard) std::filesystem::remove(folder / kManifestName);
   output.commit(is_frame_file_name);
   if (dump) dump->commit();
   if (exports) exports->commit();
+  if (shard) {
+    if (dump) written.push_back(options.dump_poses);
+    ShardManifest manifest;
+    manifest.job = shard_job(scene, options, *shard, renderer.data(), scene.characters.count);
+    manifest.shard = *shard;
+    manifest.first_frame = first_frame;
+    manifest.last_frame = last_frame;
+    manifest.first_character = character_part.first;
+    manifest.characters = character_part.count;
+    write_shard_manifest(folder, manifest, written);
+  }
 
+  const Summary summary = summarize(records);
   std::printf("scene:      %s (%d characters, %zu kinds)\n", scene.name.c_str(), scene.characters.count,
               scene.characters.kinds.size());
+  if (shard)
+    std::printf("shard:      %d of %d by %s: %s %d-%d\n", shard->index, shard->count, to_string(shard->by).c_str(),
+                to_string(shard->by).c_str(), shard->by == ShardBy::Frames ? first_frame : character_part.first,
+                shard->by == ShardBy::Frames ? last_frame : character_part.first + character_part.count - 1);
   std::printf("device:     %s\n", context->facts().name.c_str());
-  std::printf("frames:     %d at %dx%d -> %s/\n", frame_count, scene.render.width, scene.render.height,
-              output.path().string().c_str());
+  if (write_frames)
+    std::printf("frames:     %d at %dx%d -> %s/\n", frame_count, scene.render.width, scene.render.height,
+                output.path().string().c_str());
+  else
+    std::printf("frames:     %d solved for characters %d-%d, no images (a character shard) -> %s/\n", frame_count,
+                character_part.first, character_part.first + character_part.count - 1, output.path().string().c_str());
   if (records.size() > 1) {
     std::printf("frame time: %.2f ms median, %.2f ms p95 (GPU compute %.2f ms, render %.2f ms), first frame left out\n",
                 summary.median_wall_ms, summary.p95_wall_ms, summary.median_compute_ms, summary.median_render_ms);
@@ -353,8 +360,9 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
                 "driver's shader compilation\n",
                 summary.median_wall_ms, summary.median_compute_ms, summary.median_render_ms);
   }
-  std::printf("capture:    %.2f s for the frames and their PNG files, %.1f frames/s\n", capture_seconds,
-              static_cast<double>(frame_count) / capture_seconds);
+  if (write_frames)
+    std::printf("capture:    %.2f s for the frames and their PNG files, %.1f frames/s\n", capture_seconds,
+                static_cast<double>(frame_count) / capture_seconds);
   if (scene.motion.enabled) {
     std::printf("effectors:  mean error %.3g m, max %.3g m, %.1f%% of targets clamped to reach", summary.mean_error,
                 summary.max_error, 100.0 * summary.clamped_fraction);
@@ -363,16 +371,24 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options,
                 static_cast<double>(scene.motion.tolerance));
   }
   if (dump) std::printf("poses:      %s\n", dump->path().string().c_str());
-  if (ffmpeg) std::printf("video:      %s\n", options.video.c_str());
+  if (ffmpeg && !shard) std::printf("video:      %s\n", options.video.c_str());
+  if (ffmpeg && shard) std::printf("video:      %s, made by crowd merge %s\n", options.video.c_str(), options.output.c_str());
   if (exports) std::fputs(exports->summary().c_str(), stdout);
   std::printf("total:      %.2f s including start-up and PNG encoding\n", seconds);
 }
 
 int run_render(const RenderOptions& options) {
   const auto started = std::chrono::steady_clock::now();
+  std::optional<Shard> shard;
+  if (!options.shard.empty()) {
+    shard = parse_shard(options.shard, options.shard_by);
+    check_shard_options(options, *shard);
+  } else if (options.shard_by != "frames") {
+    throw retarget::InputError("--shard-by " + options.shard_by + ": needs --shard I/N");
+  }
   const retarget::Scene scene = load_and_override(options);
   auto log = std::make_shared<engine::ValidationLog>();
-  render_scene(scene, options, log, started);  // every Vulkan object is gone when it returns
+  render_scene(scene, options, shard, log, started);  // every Vulkan object is gone when it returns
   return validation_verdict(*log);
 }
 
@@ -394,6 +410,13 @@ Command add_render_command(CLI::App& app) {
   command->add_option("--video", options->video,
                       "Also encode the frames into a video with ffmpeg (e.g. crowd.mp4; a bare name goes into the "
                       "output folder)");
+  command->add_option("--shard", options->shard,
+                      "Render only shard I of N (I/N, from 0) into OUTPUT/shard-I-of-N/ with a manifest, for crowd merge "
+                      "(docs/farm.md)");
+  command->add_option("--shard-by", options->shard_by,
+                      "How --shard splits the job: frames (a frame range each) or characters (a character range each, "
+                      "solved and dumped with --dump-poses, no images)")
+      ->capture_default_str();
   add_animation_export_options(*command, options->exports);
   add_gpu_options(*command, options->gpu);
   return {command, [options] { return run_render(*options); }};

@@ -32,7 +32,8 @@ case "$case_name" in
   version)
     expect_status "$(run --version)" 0; expect_in stdout "crowd " ;;
   help)
-    expect_status "$(run --help)" 0; expect_in stdout "render"; expect_in stdout "info"; expect_in stdout "view"
+    expect_status "$(run --help)" 0; expect_in stdout "render"; expect_in stdout "info"; expect_in stdout "view"; expect_in stdout "merge"
+    expect_status "$(run merge --help)" 0; expect_in stdout "--pending"; expect_status "$(run render --help)" 0; expect_in stdout "--shard-by"
     expect_status "$(run render --help)" 0; expect_in stdout "--frames"; expect_in stdout "--size"
     expect_status "$(run info --help)" 0
     expect_status "$(run)" 2

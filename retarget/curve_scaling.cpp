@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "retarget/finite.h"
 #include "retarget/input_error.h"
 
 namespace crowd::retarget {
@@ -34,8 +35,6 @@ double checked_total(std::span<const float> lengths, const char* which) {
     throw InputError(std::string("bone-length ratio: the ") + which + " chain has total length 0");
   return total;
 }
-
-bool finite(glm::vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 }  // namespace
 

@@ -1,5 +1,5 @@
 // Unit directions and the rotations between them, the small vocabulary the CPU reference IK
-// (issue 3, "CPU reference IK") and the joint limits are written in. Every function here is
+// and the joint limits are written in. Every function here is
 // total: on any finite input it returns a finite, unit (or identity) result, never NaN, and the
 // degenerate cases (zero vectors, opposite directions) take a stated, deterministic fallback.
 #pragma once

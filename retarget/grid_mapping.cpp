@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "retarget/finite.h"
 #include "retarget/input_error.h"
 
 namespace crowd::retarget {
@@ -23,8 +24,6 @@ constexpr float kAxisTolerance = 1e-3f;
 constexpr double kDirectionEpsilon = 1e-9;
 // The smallest cell, relative to the chart coordinates' magnitude: ~1000 float steps per cell.
 constexpr float kMinCellResolution = 1e-4f;
-
-bool finite(glm::vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 void validate_surface(const MotionSurface& surface, const std::string& where) {
   if (!finite(surface.origin) || !finite(surface.center) || !std::isfinite(surface.radius) ||

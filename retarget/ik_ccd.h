@@ -1,6 +1,6 @@
 // Cyclic Coordinate Descent (Wang and Chen, "A combined optimization method for solving the
 // inverse kinematics problem of mechanical manipulators", IEEE Trans. Robotics and Automation
-// 7(4), 1991): the alternative to FABRIK for chains of any length (issue 3, "CCD as an option"),
+// 7(4), 1991): the alternative to FABRIK for chains of any length (a scene picks it per kind),
 // with the same interface, frames and limits (retarget/ik_chain.h). Per-frame kernel: works in
 // the caller's spans, never allocates.
 //

@@ -1,4 +1,4 @@
-// The chain the CPU reference IK solves (issue 3, "CPU reference IK"; the paper's step
+// The chain the CPU reference IK solves (the paper's step
 // II.B.3, "given the target location of terminal effector, computer will calculate the data
 // information of joint automatically"): what the solvers take and report, the parts FABRIK and
 // CCD share, and the joint rotations of a solved chain. The solvers themselves are in

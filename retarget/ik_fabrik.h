@@ -1,6 +1,6 @@
 // FABRIK, Forward And Backward Reaching Inverse Kinematics (Aristidou and Lasenby, "FABRIK: A
 // fast, iterative solver for the Inverse Kinematics problem", Graphical Models 73(5), 2011): the
-// CPU reference for chains of any length (issue 3; the paper's IV.B IK solver for the general
+// CPU reference for chains of any length (the paper's IV.B IK solver for the general
 // chain). Per-frame kernel: works in the caller's spans, never allocates.
 //
 // Decisions the FABRIK paper leaves open, taken here:

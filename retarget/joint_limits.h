@@ -1,4 +1,4 @@
-// Joint limits for the CPU reference IK (issue 3, "CPU reference IK"). The paper's arm (IV.B) is
+// Joint limits for the CPU reference IK (the judge of the GPU solve). The paper's arm (IV.B) is
 // set up with 3ds Max's IK solver and states no limits; these two kinds are ours: a hinge (one
 // axis, a range of angles) and a cone (a swing limit about an axis).
 //

@@ -15,6 +15,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "retarget/finite.h"
 #include "retarget/input_error.h"
 #include "retarget/symmetric_eigen.h"
 
@@ -140,8 +141,6 @@ Fit fit_sphere(std::span<const glm::vec3> points, glm::vec3 chain_root) {
   fit.residual = std::sqrt(sum / count);
   return fit;
 }
-
-bool finite(glm::vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 std::string describe(glm::vec3 p) {
   return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")";

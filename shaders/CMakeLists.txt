@@ -8,7 +8,6 @@ set(CROWD_SHADER_SOURCES
   capsule.frag
   ground.vert
   ground.frag
-  layout_probe.comp
   overlay_line.vert
   overlay_line.frag
   mesh.vert
@@ -23,13 +22,14 @@ set(CROWD_SHADER_SOURCES
   baseline_mesh.frag)
 
 set(spv_dir "${CMAKE_CURRENT_BINARY_DIR}/spv")
-set(spv_files "")
-foreach(source IN LISTS CROWD_SHADER_SOURCES)
+
+# Compiles shaders/SOURCE into OUTPUT (SPIR-V) and validates it.
+function(crowd_compile_shader source output)
   set(input "${CMAKE_CURRENT_SOURCE_DIR}/${source}")
-  set(output "${spv_dir}/${source}.spv")
+  get_filename_component(output_dir "${output}" DIRECTORY)
   add_custom_command(
     OUTPUT "${output}"
-    COMMAND ${CMAKE_COMMAND} -E make_directory "${spv_dir}"
+    COMMAND ${CMAKE_COMMAND} -E make_directory "${output_dir}"
     COMMAND Vulkan::glslangValidator --quiet --target-env vulkan1.3 -g
             -I${CMAKE_CURRENT_SOURCE_DIR} --depfile "${output}.d" -o "${output}" "${input}"
     COMMAND ${SPIRV_VAL} --target-env vulkan1.3 "${output}"
@@ -37,8 +37,20 @@ foreach(source IN LISTS CROWD_SHADER_SOURCES)
     DEPFILE "${output}.d"
     COMMENT "GLSL -> SPIR-V ${source}"
     VERBATIM)
-  list(APPEND spv_files "${output}")
+endfunction()
+
+set(spv_files "")
+foreach(source IN LISTS CROWD_SHADER_SOURCES)
+  crowd_compile_shader("${source}" "${spv_dir}/${source}.spv")
+  list(APPEND spv_files "${spv_dir}/${source}.spv")
 endforeach()
+
+# The layout probe declares every shared struct for tests/shaders/layout_test.cpp, which reads
+# its SPIR-V from the build tree: it is compiled and validated with the others but not shipped.
+set(layout_probe_spv "${CMAKE_CURRENT_BINARY_DIR}/test-spv/layout_probe.comp.spv")
+crowd_compile_shader(layout_probe.comp "${layout_probe_spv}")
+add_custom_target(crowd_layout_probe_spirv ALL DEPENDS "${layout_probe_spv}")
+set_property(TARGET crowd_layout_probe_spirv PROPERTY SPIRV_FILE "${layout_probe_spv}")
 
 crowd_embed_files(TARGET crowd_shaders_spirv NAMESPACE crowd::shaders::embedded HEADER_DIR shaders
                   BASE "${spv_dir}" FILES ${spv_files})

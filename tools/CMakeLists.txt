@@ -19,7 +19,7 @@ add_library(crowd_cli STATIC
   info_command.cpp
   render_command.cpp
   frame_capture.cpp
-  frame_range.cpp
+  cli_values.cpp
   frame_statistics.cpp
   error_text.cpp
   file_checksum.cpp

@@ -32,7 +32,7 @@
 #include "retarget/skeleton.h"
 #include "tools/commands.h"
 #include "tools/exit_codes.h"
-#include "tools/frame_range.h"
+#include "tools/cli_values.h"
 #include "tools/output_paths.h"
 #include "tools/output_folder.h"
 #include "tools/progress.h"

@@ -36,7 +36,7 @@
 #include "tools/bench_capture.h"
 #include "tools/commands.h"
 #include "tools/cpu_crowd_timer.h"
-#include "tools/frame_range.h"
+#include "tools/cli_values.h"
 #include "tools/frame_statistics.h"
 #include "tools/gpu_session.h"
 #include "tools/output_folder.h"
@@ -60,27 +60,6 @@ struct BenchOptions {
   std::string output = "bench";
   GpuOptions gpu;
 };
-
-std::vector<int> parse_list(const std::string& text, const std::string& option, int low, int high) {
-  std::vector<int> values;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    long value = 0;
-    try {
-      value = std::stol(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || item.empty() || value < low || value > high)
-      throw retarget::InputError(option + " " + text + ": expected comma-separated integers in [" +
-                                 std::to_string(low) + ", " + std::to_string(high) + "], got \"" + item + "\"");
-    values.push_back(static_cast<int>(value));
-  }
-  if (values.empty()) throw retarget::InputError(option + ": expected at least one value");
-  return values;
-}
 
 std::string cpu_model() {
   std::ifstream in("/proc/cpuinfo");
@@ -323,16 +302,16 @@ void print_row(const Point& p) {
 }
 
 int run_bench(const BenchOptions& options) {
-  const std::vector<int> counts = parse_list(options.counts, "--counts", 1, retarget::kMaxCharacters);
+  const std::vector<int> counts = parse_integer_list(options.counts, "--counts", 1, retarget::kMaxCharacters, "character counts");
   const std::vector<int> links =
-      options.joints.empty() ? std::vector<int>{} : parse_list(options.joints, "--joints", 2, 16);
+      options.joints.empty() ? std::vector<int>{} : parse_integer_list(options.joints, "--joints", 2, 16, "chain lengths in joints");
   if (options.frames < 1) throw retarget::InputError("--frames: expected at least 1");
   if (options.warmup < 0) throw retarget::InputError("--warmup: expected 0 or more");
   if (options.joints_count < 1) throw retarget::InputError("--joints-count: expected at least 1");
   if (options.cpu_sample < 1) throw retarget::InputError("--cpu-sample: expected at least 1");
   const auto size = parse_image_size(options.size, "--size");
   const std::vector<int> capture_counts =
-      options.capture.empty() ? std::vector<int>{} : parse_list(options.capture, "--capture", 1, 100000);
+      options.capture.empty() ? std::vector<int>{} : parse_integer_list(options.capture, "--capture", 1, 100000, "frame counts");
   const retarget::Scene base = options.scene.empty() ? retarget::builtin_scene("default") : retarget::load_scene(options.scene);
   if (!base.motion.enabled) throw retarget::InputError("crowd bench needs a scene with a motion section");
   const VkExtent2D extent{static_cast<std::uint32_t>(size.width), static_cast<std::uint32_t>(size.height)};

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 #include <sstream>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -31,7 +32,7 @@
 #include "tools/curve_from_bvh.h"
 #include "tools/curve_input.h"
 #include "tools/exit_codes.h"
-#include "tools/frame_range.h"
+#include "tools/cli_values.h"
 #include "tools/output_paths.h"
 
 namespace crowd::tools {
@@ -212,27 +213,6 @@ int run_vectorize(const VectorizeCli& cli) {
   return kExitSuccess;
 }
 
-std::vector<int> parse_indices(const std::string& text) {
-  std::vector<int> indices;
-  if (text.empty() || text.back() == ',')
-    throw retarget::InputError("--dominant '" + text + "': expected 0-based sample indices i,j,k,...");
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    int value = 0;
-    try {
-      value = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size())
-      throw retarget::InputError("--dominant: '" + item + "' is not a sample index (expected 0-based integers i,j,k,...)");
-    indices.push_back(value);
-  }
-  return indices;
-}
-
 struct MetricsCli {
   CurveInputOptions input;
   std::string dominant;
@@ -245,7 +225,7 @@ int run_metrics(const MetricsCli& cli) {
   const auto measure = retarget::parse_error_measure(cli.error_to, "--error-to");
   const auto metrics = [&] {
     try {
-      return retarget::dominant_point_metrics(raw.points, raw.closed, parse_indices(cli.dominant), measure);
+      return retarget::dominant_point_metrics(raw.points, raw.closed, parse_integer_list(cli.dominant, "--dominant", 0, std::numeric_limits<int>::max(), "0-based sample indices i,j,k,..."), measure);
     } catch (const retarget::InputError& error) {
       throw as_option_error(error);
     }

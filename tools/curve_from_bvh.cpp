@@ -21,7 +21,7 @@
 #include "retarget/input_error.h"
 #include "retarget/physical_limits.h"
 #include "tools/exit_codes.h"
-#include "tools/frame_range.h"
+#include "tools/cli_values.h"
 #include "tools/output_paths.h"
 #include "tools/standard_model.h"
 

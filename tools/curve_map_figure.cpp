@@ -15,7 +15,7 @@
 #include "retarget/scene.h"
 #include "retarget/skeleton.h"
 #include "retarget/text_file.h"
-#include "tools/frame_range.h"
+#include "tools/cli_values.h"
 #include "tools/curve_figures.h"
 #include "tools/figure_support.h"
 

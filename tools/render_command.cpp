@@ -31,7 +31,7 @@
 #include "tools/animation_export_command.h"
 #include "tools/commands.h"
 #include "tools/frame_capture.h"
-#include "tools/frame_range.h"
+#include "tools/cli_values.h"
 #include "tools/frame_statistics.h"
 #include "tools/gpu_session.h"
 #include "tools/output_folder.h"

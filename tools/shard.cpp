@@ -1,21 +1,11 @@
 #include "tools/shard.h"
 
-#include <charconv>
-#include <optional>
 #include <string_view>
 
 #include "retarget/input_error.h"
+#include "tools/cli_values.h"
 
 namespace crowd::tools {
-
-namespace {
-std::optional<int> parse_count(std::string_view text) {
-  int value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-}  // namespace
 
 Shard parse_shard(const std::string& text, const std::string& by) {
   const auto fail = [&](const std::string& why) {
@@ -23,8 +13,8 @@ Shard parse_shard(const std::string& text, const std::string& by) {
   };
   const auto slash = text.find('/');
   if (slash == std::string::npos) throw fail("not a shard");
-  const auto index = parse_count(std::string_view(text).substr(0, slash));
-  const auto count = parse_count(std::string_view(text).substr(slash + 1));
+  const auto index = parse_integer(std::string_view(text).substr(0, slash));
+  const auto count = parse_integer(std::string_view(text).substr(slash + 1));
   if (!index || !count) throw fail("not a shard");
   if (*count < 1 || *count > kMaxShards) throw fail("N must be between 1 and " + std::to_string(kMaxShards));
   if (*index < 0 || *index >= *count) throw fail("I must be between 0 and N - 1");

@@ -16,7 +16,7 @@
 #include "retarget/input_error.h"
 #include "retarget/scene.h"
 #include "tools/commands.h"
-#include "tools/frame_range.h"
+#include "tools/cli_values.h"
 #include "tools/gpu_session.h"
 #include "tools/interruption.h"
 #include "tools/output_paths.h"

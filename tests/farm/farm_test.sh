@@ -88,6 +88,15 @@ case "$case_name" in
     cp frames/poses.csv first-merge.csv
     expect_status "$(run merge frames)" 0
     cmp -s first-merge.csv frames/poses.csv || fail "a second merge wrote another dump"
+    # A video the shards ask for is made by the merge, from the merged frames.
+    if command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null; then
+      for i in 0 1; do expect_status "$(run render "$scene" "${job[@]}" -o video --shard $i/2 --video crowd.mp4)" 0; done
+      [[ ! -e video/shard-0-of-2/crowd.mp4 ]] || fail "a shard encoded the video"
+      expect_status "$(run merge video)" 0
+      expect_in stdout "video:      video/crowd.mp4"
+      frames="$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 video/crowd.mp4)"
+      [[ "$frames" == 8 ]] || fail "the merged video has $frames frames, expected 8"
+    fi
     # Character shards: JSON lines this time; no frames.
     expect_status "$(run render "$scene" "${job[@]}" -o single-json --dump-poses poses.jsonl)" 0
     mv poses.jsonl single-json/

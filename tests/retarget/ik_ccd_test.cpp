@@ -16,15 +16,10 @@ using test::kPi;
 using test::run;
 using test::Solved;
 using test::TestChain;
-
-const glm::vec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
-
-TestChain upright(int links, float length = 1.0f) {
-  TestChain chain;
-  chain.lengths.assign(static_cast<std::size_t>(links), length);
-  chain.rest_directions.assign(static_cast<std::size_t>(links), kY);
-  return chain;
-}
+using test::kX;
+using test::kY;
+using test::kZ;
+using test::upright;
 
 TEST(Ccd, TurnsTheLastBoneAtTheTargetFirst) {
   // One sweep: the second bone turns to point the effector at the target, then the first.

@@ -18,16 +18,10 @@ using test::Random;
 using test::run;
 using test::Solved;
 using test::TestChain;
-
-const glm::vec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
-
-// `links` bones of `length` m standing straight up from the origin.
-TestChain upright(int links, float length = 1.0f) {
-  TestChain chain;
-  chain.lengths.assign(static_cast<std::size_t>(links), length);
-  chain.rest_directions.assign(static_cast<std::size_t>(links), kY);
-  return chain;
-}
+using test::kX;
+using test::kY;
+using test::kZ;
+using test::upright;
 
 TEST(Fabrik, AChainAlreadyOnTheTargetTakesNoIteration) {
   const TestChain chain = upright(3);

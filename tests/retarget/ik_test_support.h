@@ -75,6 +75,16 @@ struct TestChain {
   }
 };
 
+inline const glm::vec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
+
+// `links` bones of `length` m standing straight up from the origin.
+inline TestChain upright(int links, float length = 1.0f) {
+  TestChain chain;
+  chain.lengths.assign(static_cast<std::size_t>(links), length);
+  chain.rest_directions.assign(static_cast<std::size_t>(links), kY);
+  return chain;
+}
+
 // A random chain of `links` bones, lengths in [0.05, 0.5] m, random rest directions, no limits.
 inline TestChain random_chain(Random& random, int links) {
   TestChain chain;

@@ -29,7 +29,9 @@ void expect_direction_near(glm::vec3 actual, glm::vec3 expected, float tolerance
   EXPECT_NEAR(actual.z, expected.z, tolerance);
 }
 
-const glm::vec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
+using test::kX;
+using test::kY;
+using test::kZ;
 
 TEST(DirectionMath, MinimalRotationTakesFromToToEvenWhenNearlyOpposite) {
   Random random(11);

@@ -2,6 +2,10 @@
 // equals its GLSL Offset decoration in the compiled SPIR-V, and every struct's C++ size equals
 // its array stride on the GPU. A member added on one side only, or a missing alignas, fails here.
 #include <cstddef>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,9 +27,24 @@ struct CppMember {
 
 #define CROWD_MEMBER(Struct, field) CppMember{#field, offsetof(crowd::gpu::Struct, field)}
 
+// The probe's SPIR-V, compiled by the build beside the shipped shaders but not embedded in them.
+std::vector<std::uint32_t> probe_spirv() {
+  std::ifstream in(CROWD_LAYOUT_PROBE_SPV, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::uint32_t> words(bytes.size() / sizeof(std::uint32_t));
+  std::memcpy(words.data(), bytes.data(), words.size() * sizeof(std::uint32_t));
+  return words;
+}
+
 const std::map<std::string, ReflectedStruct>& probe() {
-  static const auto structs = crowd::test::reflect_structs(crowd::shaders::spirv("layout_probe.comp"));
+  static const std::vector<std::uint32_t> words = probe_spirv();
+  static const auto structs = crowd::test::reflect_structs(words);
   return structs;
+}
+
+TEST(SharedLayout, TheProbeIsBuiltButNotShipped) {
+  EXPECT_GT(probe_spirv().size(), 5u) << CROWD_LAYOUT_PROBE_SPV;
+  EXPECT_THROW((void)crowd::shaders::spirv("layout_probe.comp"), std::out_of_range);
 }
 
 void expect_layout(const std::string& name, std::size_t cpp_size, const std::vector<CppMember>& cpp) {

@@ -1,11 +1,13 @@
 // Command-line values with a shape, and the output folder check.
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "retarget/input_error.h"
-#include "tools/frame_range.h"
+#include "tools/cli_values.h"
 #include "tools/output_folder.h"
 
 namespace {
@@ -13,6 +15,27 @@ namespace {
 using crowd::retarget::InputError;
 using crowd::tools::parse_frame_range;
 using crowd::tools::parse_image_size;
+using crowd::tools::parse_integer_list;
+
+TEST(IntegerList, ParsesCommaSeparatedIntegersWithinTheirBounds) {
+  EXPECT_EQ(parse_integer_list("100,1000,10000", "--counts", 1, 1000000, "counts"), (std::vector<int>{100, 1000, 10000}));
+  EXPECT_EQ(parse_integer_list("2", "--joints", 2, 16, "lengths"), (std::vector<int>{2}));
+  EXPECT_EQ(parse_integer_list("16,2", "--joints", 2, 16, "lengths"), (std::vector<int>{16, 2}));  // both bounds
+}
+
+TEST(IntegerList, RefusesEmptyItemsStraysAndValuesOutOfBoundsNamingTheItem) {
+  for (const char* bad : {"", ",", "1,", ",1", "1,,2", "a", "1.5", " 1", "+1", "1 ", "0", "17", "99999999999"}) {
+    try {
+      (void)parse_integer_list(bad, "--joints", 1, 16, "chain lengths");
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const InputError& error) {
+      const std::string message = error.what();
+      EXPECT_NE(message.find("--joints " + std::string(bad) + ": expected chain lengths, comma-separated integers in [1, 16]"),
+                std::string::npos)
+          << message;
+    }
+  }
+}
 
 TEST(FrameRange, ParsesSingleFramesAndRanges) {
   EXPECT_EQ(parse_frame_range("7", "--frames").first, 7);

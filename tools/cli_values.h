@@ -1,11 +1,22 @@
-// Command-line values with a shape: "--frames A-B", "--size WxH", other "AxB" pairs and lists of
-// numbers such as "X,Y,Z".
+// Command-line values with a shape, parsed in one place so that every option reads and refuses
+// them alike: "--frames A-B", "--size WxH", other "AxB" pairs, lists of numbers such as "X,Y,Z"
+// and lists of integers such as "--counts 100,1000".
 #pragma once
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 namespace crowd::tools {
+
+// A whole decimal integer (optional minus sign, nothing else); nullopt otherwise or on overflow.
+std::optional<int> parse_integer(std::string_view text);
+
+// Comma-separated integers, each in [low, high], at least one. Throws retarget::InputError naming
+// `option` and the item, saying `expected` (e.g. "character counts").
+std::vector<int> parse_integer_list(const std::string& text, const std::string& option, int low, int high,
+                                    const std::string& expected);
 
 struct FrameRange {
   int first = 0;

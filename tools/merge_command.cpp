@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <optional>
@@ -25,8 +26,10 @@
 
 #include "engine/atomic_file.h"
 #include "retarget/input_error.h"
+#include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/exit_codes.h"
+#include "tools/file_checksum.h"
 #include "tools/frame_files.h"
 #include "tools/interruption.h"
 #include "tools/output_folder.h"
@@ -45,7 +48,7 @@ namespace fs = std::filesystem;
 struct MergeOptions {
   std::string folder;
   std::string video;  // empty: the job's, if it asked for one
-  int pending = 0;    // > 0: list the pending shards of this many and stop
+  std::optional<int> pending;  // list the pending shards of this many and stop
 };
 
 struct LoadedShard {
@@ -63,7 +66,11 @@ int shard_count(const fs::path& folder) {
   for (const auto& entry : fs::directory_iterator(folder, error)) {
     std::smatch match;
     const std::string name = entry.path().filename().string();
-    if (entry.is_directory() && std::regex_match(name, match, pattern)) counts.insert(std::stoi(match[2].str()));
+    // Only real folders: a link named like a shard would let a shard's files live outside DIR.
+    std::error_code status_error;
+    if (!fs::is_directory(entry.symlink_status(status_error)) || !std::regex_match(name, match, pattern)) continue;
+    const auto count = parse_integer(match[2].str());
+    if (count && *count >= 1 && *count <= kMaxShards) counts.insert(*count);
   }
   if (error) throw retarget::InputError(folder.string() + ": cannot list the folder: " + error.message());
   if (counts.empty())
@@ -83,7 +90,10 @@ std::optional<std::string> shard_problem(const fs::path& folder, int index, int 
                                          std::optional<ShardManifest>& manifest) {
   const fs::path path = folder / shard_folder_name(index, count);
   std::error_code error;
-  if (!fs::is_directory(path, error)) return path.string() + ": missing (the shard has not run)";
+  const fs::file_status status = fs::symlink_status(path, error);
+  if (fs::is_symlink(status))
+    return path.string() + ": is a symbolic link; a shard's folder must be a folder inside " + folder.string();
+  if (!fs::is_directory(status)) return path.string() + ": missing (the shard has not run)";
   manifest = read_shard_manifest(path);
   if (!manifest) return path.string() + ": incomplete (no " + kManifestName + ": the shard did not finish)";
   if (manifest->shard.index != index || manifest->shard.count != count)
@@ -145,8 +155,13 @@ std::vector<LoadedShard> load_shards(const fs::path& folder) {
   std::vector<LoadedShard> shards;
   for (int i = 0; i < count; ++i) {
     std::optional<ShardManifest> manifest;
-    if (const auto problem = shard_problem(folder, i, count, manifest))
-      throw retarget::InputError(*problem + "; nothing was merged");
+    std::optional<std::string> problem;
+    try {
+      problem = shard_problem(folder, i, count, manifest);
+    } catch (const retarget::InputError& e) {
+      problem = e.what();  // a manifest that is not one
+    }
+    if (problem) throw retarget::InputError(*problem + "; nothing was merged");
     shards.push_back({folder / shard_folder_name(i, count), std::move(*manifest)});
   }
   const nlohmann::json& job = shards.front().manifest.job;
@@ -190,9 +205,9 @@ nlohmann::json read_json_file(const fs::path& path) {
 }
 
 // The reach tallies of the parts, added up: per kind, targets and counts add and the mean error is
-// weighted by targets; per character and drive, frames and counts add (frame shards see the same
-// characters, character shards different ones).
-nlohmann::json merge_reach(const std::vector<nlohmann::json>& parts) {
+// weighted by targets; per character and drive, counts add (frame shards see the same characters,
+// character shards different ones), and `frames_each`, when given, is every drive's frame count.
+nlohmann::json merge_reach(const std::vector<nlohmann::json>& parts, std::optional<std::uint64_t> frames_each) {
   nlohmann::json kinds = parts.front().at("kinds");
   for (auto& kind : kinds) kind["mean_effector_error_m"] = kind.at("mean_effector_error_m").get<double>() * kind.at("targets").get<double>();
   for (std::size_t p = 1; p < parts.size(); ++p) {
@@ -224,11 +239,16 @@ nlohmann::json merge_reach(const std::vector<nlohmann::json>& parts) {
         found->second[count] = found->second.at(count).get<std::uint64_t>() + entry.at(count).get<std::uint64_t>();
     }
   nlohmann::json characters = nlohmann::json::array();
-  for (auto& [key, entry] : affected) characters.push_back(std::move(entry));
+  for (auto& [key, entry] : affected) {
+    // A frame shard lists a character only if the reach touched it in that shard's frames, but
+    // tallies every character every frame: the job's frame count, not the listed shards' sum.
+    if (frames_each) entry["frames"] = *frames_each;
+    characters.push_back(std::move(entry));
+  }
   return {{"kinds", kinds}, {"characters_affected", characters.size()}, {"characters", characters}};
 }
 
-std::string merged_stats(const std::vector<LoadedShard>& shards) {
+std::string merged_stats(const std::vector<LoadedShard>& shards, const nlohmann::json& merged_outputs) {
   std::vector<nlohmann::json> stats;
   for (const LoadedShard& shard : shards) stats.push_back(read_json_file(shard.folder / "stats.json"));
   const bool by_frames = shards.front().manifest.shard.by == ShardBy::Frames;
@@ -278,15 +298,28 @@ std::string merged_stats(const std::vector<LoadedShard>& shards) {
   merged["characters"] = shards.front().manifest.job.at("characters");
   if (!by_frames) merged["capsules_max"] = capsules_max;  // frame shards each hold the whole crowd
   merged["validation"] = validation;
-  merged["summary"] = summary_json(summarize(frames), frames.size(), capture_seconds, total_seconds);
+  // Each shard's first frame compiled its shaders: left out of the medians like a run's first.
+  std::vector<bool> warmup(frames.size(), false);
+  if (by_frames) {
+    std::size_t at = 0;
+    for (const auto& own : per_shard) {
+      if (own.size() > 1) warmup[at] = true;
+      at += own.size();
+    }
+  } else if (frames.size() > 1) {
+    warmup[0] = true;
+  }
+  merged["summary"] = summary_json(summarize(frames, warmup), frames.size(), capture_seconds, total_seconds,
+                                   "medians and p95 leave out each shard's first frame (shader compilation)");
   merged["summary"]["times_note"] = by_frames ? "capture_seconds and total_seconds add up the shards' own"
                                               : "character shards: a frame's times add up the shards' parts of it; "
                                                 "capture_seconds and total_seconds add up the shards' own";
-  merged["reach"] = merge_reach(reach);
+  merged["reach"] = merge_reach(reach, by_frames ? std::optional<std::uint64_t>(frames.size()) : std::nullopt);
   nlohmann::json frame_list = nlohmann::json::array();
   for (const FrameStats& f : frames) frame_list.push_back(to_json(f));
   merged["frames"] = frame_list;
   merged["shards"] = parts;
+  merged["merged_outputs"] = merged_outputs;  // what a later merge into the folder replaces
   return merged.dump(2) + "\n";
 }
 
@@ -344,27 +377,74 @@ void merge_pose_dumps(const std::vector<LoadedShard>& shards, const std::string&
   if (!out) engine::throw_write_failure(output.string() + ": writing failed", errno);
 }
 
+// Shards that are missing or incomplete run again. Complete shards of different jobs cannot be
+// resolved by running anything again, so they are refused, naming the two.
+// Copies a shard's file into the staging folder, checking on the bytes it copies that they are
+// still the ones the manifest lists (the file could change between the check and the copy).
+void copy_checked(const LoadedShard& shard, const std::string& name, const fs::path& to) {
+  const auto listed = std::find_if(shard.manifest.files.begin(), shard.manifest.files.end(),
+                                   [&](const ShardFile& file) { return file.name == name; });
+  const fs::path from = shard.folder / name;
+  std::ifstream in(from, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in && !in.eof()) throw retarget::InputError(from.string() + ": cannot read");
+  if (listed == shard.manifest.files.end() || bytes.size() != listed->bytes || crc32_update(0, bytes) != listed->crc32)
+    throw retarget::InputError(from.string() + ": changed while the merge read it; nothing was merged");
+  engine::write_file_atomically(to, bytes);
+}
+
+// The dump and video an earlier merge into `folder` wrote (its stats.json says), which this merge
+// replaces or removes like the frames, so that the folder never mixes two merges' files.
+std::set<std::string> earlier_merge_outputs(const fs::path& folder) {
+  std::set<std::string> names;
+  std::error_code error;
+  if (!fs::is_regular_file(fs::symlink_status(folder / "stats.json", error))) return names;
+  std::ifstream in(folder / "stats.json", std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json stats = nlohmann::json::parse(text.str(), nullptr, false);
+  if (!stats.is_object() || !stats.contains("merged_outputs") || !stats.at("merged_outputs").is_array()) return names;
+  for (const auto& name : stats.at("merged_outputs"))
+    if (name.is_string() && bare_file_name(name.get<std::string>()) && name.get<std::string>() != "stats.json")
+      names.insert(name.get<std::string>());
+  return names;
+}
+
 int list_pending(const MergeOptions& options) {
+  const int count = *options.pending;
   std::string list;
-  for (int i = 0; i < options.pending; ++i) {
+  std::optional<ShardManifest> first_complete;
+  int first_index = -1;
+  for (int i = 0; i < count; ++i) {
     std::optional<ShardManifest> manifest;
     bool pending = true;
     try {
-      pending = shard_problem(options.folder, i, options.pending, manifest).has_value();
+      pending = shard_problem(options.folder, i, count, manifest).has_value();
     } catch (const retarget::InputError&) {
       pending = true;  // an unreadable manifest: the shard runs again
     }
-    if (pending) list += (list.empty() ? "" : ",") + std::to_string(i);
+    if (pending) {
+      list += (list.empty() ? "" : ",") + std::to_string(i);
+    } else if (!first_complete) {
+      first_complete = std::move(manifest);
+      first_index = i;
+    } else if (manifest->job != first_complete->job) {
+      const fs::path folder = options.folder;
+      throw retarget::InputError((folder / shard_folder_name(i, count)).string() + ": part of another job than " +
+                                 (folder / shard_folder_name(first_index, count)).string() + " (" +
+                                 first_difference(manifest->job, first_complete->job) +
+                                 "); remove the shard folders of the job not wanted");
+    }
   }
   std::printf("%s\n", list.c_str());
   return kExitSuccess;
 }
 
 int run_merge(const MergeOptions& options) {
-  if (options.pending < 0 || options.pending > kMaxShards)
-    throw retarget::InputError("--pending " + std::to_string(options.pending) + ": expected a shard count from 1 to " +
+  if (options.pending && (*options.pending < 1 || *options.pending > kMaxShards))
+    throw retarget::InputError("--pending " + std::to_string(*options.pending) + ": expected a shard count from 1 to " +
                                std::to_string(kMaxShards));
-  if (options.pending > 0) return list_pending(options);
+  if (options.pending) return list_pending(options);
   const auto started = std::chrono::steady_clock::now();
   const std::vector<LoadedShard> shards = load_shards(options.folder);
   const nlohmann::json& job = shards.front().manifest.job;
@@ -374,7 +454,8 @@ int run_merge(const MergeOptions& options) {
   if (!video.empty()) {
     if (!by_frames) throw retarget::InputError("--video " + video + ": character shards render no frames");
     if (!bare_file_name(video)) throw retarget::InputError("--video " + video + ": give a bare file name (it goes into " + options.folder + ")");
-    if (is_frame_file_name(video) || video == "stats.json") throw retarget::InputError("--video " + video + ": is a file the merge writes");
+    if (is_frame_file_name(video) || video == "stats.json" || video == job.value("dump_poses", nlohmann::json("")))
+      throw retarget::InputError("--video " + video + ": is a file the merge writes");
     ffmpeg = find_ffmpeg();
     if (!ffmpeg) throw retarget::InputError("--video " + video + ": ffmpeg is not installed (Debian: sudo apt-get install ffmpeg)");
   }
@@ -389,14 +470,18 @@ int run_merge(const MergeOptions& options) {
       for (int frame = shard.manifest.first_frame; frame <= shard.manifest.last_frame; ++frame) {
         throw_if_interrupted();
         const std::string name = frame_file_name(frame);
-        output.write_staged([&] { fs::copy_file(shard.folder / name, output.staged(name)); });
+        output.write_staged([&] { copy_checked(shard, name, output.staged(name)); });
         progress.advance(++copied);
       }
     progress.finish();
   }
-  const std::string stats = merged_stats(shards);
-  output.write_staged([&] { engine::write_file_atomically(output.staged("stats.json"), stats); });
   const bool poses = job.value("dump_poses", nlohmann::json()).is_string();
+  nlohmann::json merged_outputs = nlohmann::json::array();
+  if (poses) merged_outputs.push_back(job.at("dump_poses"));
+  if (ffmpeg) merged_outputs.push_back(video);
+  const std::set<std::string> earlier = earlier_merge_outputs(options.folder);
+  const std::string stats = merged_stats(shards, merged_outputs);
+  output.write_staged([&] { engine::write_file_atomically(output.staged("stats.json"), stats); });
   if (poses) {
     const std::string name = job.value("dump_poses", nlohmann::json()).get<std::string>();
     output.write_staged([&] { merge_pose_dumps(shards, name, output.staged(name)); });
@@ -407,7 +492,7 @@ int run_merge(const MergeOptions& options) {
                  output.staged(video), "--video " + video);
   }
   throw_if_interrupted();
-  output.commit(is_frame_file_name);
+  output.commit([&](const std::string& name) { return is_frame_file_name(name) || earlier.count(name) > 0; });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::printf("merged:     %zu shards by %s -> %s/\n", shards.size(), to_string(shards.front().manifest.shard.by).c_str(),
               options.folder.c_str());

@@ -165,6 +165,9 @@ void check_render_outputs(const RenderOptions& options, const OutputFolder& outp
   if (!options.video.empty() && video_in_folder(options.video)) {
     if (is_frame_file_name(options.video) || options.video == "stats.json")
       throw retarget::InputError("--video " + options.video + ": is a file the render writes into its output folder");
+    const fs::path video = canonical(output.path() / options.video);
+    for (std::size_t i = 0; i < seen.size(); ++i)
+      if (seen[i] == video) throw retarget::InputError("--video " + options.video + ": is also the " + files[i].first + " output");
     check_replaceable_output((output.path() / options.video).string(), "--video");
   }
 }
@@ -219,6 +222,8 @@ void check_shard_options(const RenderOptions& options, const Shard& shard) {
       throw retarget::InputError("--video " + options.video + ": character shards render no frames (each draws only "
                                  "part of the crowd); shard by frames for a video");
   }
+  if (!options.dump_poses.empty() && options.dump_poses == options.video)
+    throw retarget::InputError("--video " + options.video + ": is also the --dump-poses output");
   if (options.dump_poses == kManifestName)
     throw retarget::InputError("--dump-poses " + options.dump_poses + ": is the shard's manifest; name the dump otherwise");
   if (options.exports.any() || !options.exports.characters.empty())
@@ -260,6 +265,12 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options, co
   engine::CrowdRenderer renderer(*context, shard_scene, characters, extent);
   const std::filesystem::path folder =
       shard ? std::filesystem::path(options.output) / shard_folder_name(shard->index, shard->count) : std::filesystem::path(options.output);
+  if (shard) {
+    std::error_code error;
+    if (std::filesystem::is_symlink(std::filesystem::symlink_status(folder, error)))
+      throw retarget::InputError(folder.string() + ": is a symbolic link; a shard writes only into a folder of its own "
+                                 "inside " + options.output);
+  }
   OutputFolder output(folder);
   RenderOptions checked = options;
   if (shard && !options.dump_poses.empty()) checked.dump_poses = (folder / options.dump_poses).string();

@@ -108,13 +108,14 @@ FrameStats combine_frame_parts(std::span<const FrameStats> parts) {
   return sum;
 }
 
-Summary summarize(std::span<const FrameStats> frames) {
+Summary summarize(std::span<const FrameStats> frames, const std::vector<bool>& warmup) {
   Summary summary;
   if (frames.empty()) return summary;
   summary.first_wall_ms = frames.front().wall_ms;
-  const std::size_t skip = frames.size() > 1 ? 1 : 0;
   std::vector<double> wall, compute, render;
-  for (std::size_t i = skip; i < frames.size(); ++i) {
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const bool left_out = warmup.empty() ? i == 0 && frames.size() > 1 : i < warmup.size() && warmup[i];
+    if (left_out) continue;
     wall.push_back(frames[i].wall_ms);
     compute.push_back(frames[i].compute_ms);
     render.push_back(frames[i].render_ms);
@@ -142,10 +143,11 @@ Summary summarize(std::span<const FrameStats> frames) {
   return summary;
 }
 
-nlohmann::json summary_json(const Summary& summary, std::size_t frames, double capture_seconds, double total_seconds) {
+nlohmann::json summary_json(const Summary& summary, std::size_t frames, double capture_seconds, double total_seconds,
+                            const char* note) {
   return {{"frames", frames},
           {"frames_measured", summary.frames_measured},
-          {"note", "medians and p95 leave out the first frame (shader compilation) when there are several"},
+          {"note", note},
           {"first_frame_wall_ms", summary.first_wall_ms},
           {"median_wall_ms", summary.median_wall_ms},
           {"p95_wall_ms", summary.p95_wall_ms},

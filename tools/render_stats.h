@@ -52,9 +52,13 @@ struct Summary {
   std::size_t frames_measured = 0;
 };
 
-Summary summarize(std::span<const FrameStats> frames);
+// `warmup`: which frames to leave out of the medians (each process's first, which compiles the
+// shaders); empty: the first frame, when there are several.
+Summary summarize(std::span<const FrameStats> frames, const std::vector<bool>& warmup = {});
 
 // stats.json's "summary" object.
-nlohmann::json summary_json(const Summary& summary, std::size_t frames, double capture_seconds, double total_seconds);
+nlohmann::json summary_json(const Summary& summary, std::size_t frames, double capture_seconds, double total_seconds,
+                            const char* note = "medians and p95 leave out the first frame (shader compilation) when "
+                                               "there are several");
 
 }  // namespace crowd::tools

@@ -53,8 +53,12 @@ void write_shard_manifest(const std::filesystem::path& folder, ShardManifest man
 std::optional<ShardManifest> read_shard_manifest(const std::filesystem::path& folder) {
   const std::filesystem::path path = folder / kManifestName;
   std::error_code error;
-  if (!std::filesystem::exists(std::filesystem::symlink_status(path, error))) return std::nullopt;
+  const auto status = std::filesystem::symlink_status(path, error);
+  if (!std::filesystem::exists(status)) return std::nullopt;
   const std::string where = path.string();
+  // Never read through a link or from a pipe or device (opening a FIFO waits for a writer).
+  if (!std::filesystem::is_regular_file(status))
+    throw retarget::InputError(where + ": not a shard manifest (expected a regular file)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw retarget::InputError(where + ": cannot read the shard's manifest");
   std::stringstream text;
@@ -62,7 +66,7 @@ std::optional<ShardManifest> read_shard_manifest(const std::filesystem::path& fo
   const nlohmann::json document = nlohmann::json::parse(text.str(), nullptr, false);
   if (document.is_discarded() || !document.is_object())
     throw retarget::InputError(where + ": not a shard manifest (malformed JSON)");
-  if (document.value("format", std::string()) != kFormat)
+  if (!document.contains("format") || !document.at("format").is_string() || document.at("format").get<std::string>() != kFormat)
     throw retarget::InputError(where + ": not a shard manifest (format is not \"" + std::string(kFormat) + "\")");
   if (field<int>(document, "version", where) != kVersion)
     throw retarget::InputError(where + ": manifest version " + document.at("version").dump() + ", expected " +

@@ -19,16 +19,22 @@ fail() { echo "slurm_render: $*" >&2; exit 2; }
 
 scene=""; out=""; shards=""; shard_by="frames"; crowd="${CROWD:-}"
 sbatch_options=(); render_options=()
+# SCENE first: after it, a word that is not an option is the value of the sbatch option before it
+# (--partition gpu).
+case "${1:-}" in
+  -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  ""|-*) fail "the scene comes first: tools/slurm_render.sh SCENE -o DIR --shards N [sbatch options] [-- render options]" ;;
+esac
+scene="$1"; shift
 while (($#)); do
   case "$1" in
     -o|--output) out="${2:?}"; shift 2 ;;
     --shards) shards="${2:?}"; shift 2 ;;
     --shard-by) shard_by="${2:?}"; shift 2 ;;
     --crowd) crowd="${2:?}"; shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --) shift; render_options=("$@"); break ;;
     -*) sbatch_options+=("$1"); shift ;;
-    *) if [[ -z "$scene" ]]; then scene="$1"; else sbatch_options+=("$1"); fi; shift ;;
+    *) sbatch_options+=("$1"); shift ;;
   esac
 done
 [[ -n "$scene" && -n "$out" && -n "$shards" ]] || usage
@@ -51,17 +57,31 @@ out="$(cd "$out" && pwd)"
 logs="$out/slurm"
 mkdir -p "$logs"
 
-# Options naming a GPU go to the render tasks only.
+# Options naming a GPU go to the render tasks only (sbatch refuses per-GPU options on a job that
+# asks for no GPU).
 merge_options=()
 skip_next=0
 for option in "${sbatch_options[@]}"; do
   if ((skip_next)); then skip_next=0; continue; fi
   case "$option" in
-    --gres=*|--gpus=*|--gpus-per-*=*|-G?*) ;;
-    --gres|--gpus|--gpus-per-*|-G) skip_next=1 ;;
+    --gres=*|--gpus=*|--gpus-per-*=*|--*-per-gpu=*|--gpu-*=*|-G?*) ;;
+    --gres|--gpus|--gpus-per-*|--*-per-gpu|--gpu-*|-G) skip_next=1 ;;
     *) merge_options+=("$option") ;;
   esac
 done
+
+# Jobs of this farm still queued or running would render the same shards twice (and a second
+# task would take the first one's staging folder for abandoned): wait for them or cancel them.
+tag="crowd-farm:$out"
+active=()
+while IFS='|' read -r id comment; do
+  [[ "$comment" == "$tag" ]] && active+=("$id")
+done < <(squeue -h -t PD,R,CG,CF,S -o '%i|%k' 2>/dev/null || true)
+if ((${#active[@]})); then
+  fail "jobs of $out are still queued or running (${active[*]}); wait for them to end or scancel them, then run this again"
+fi
+# Slurm expands % in --output names.
+log_dir="${logs//%/%%}"
 
 # A batch script per submission, its arguments quoted once, so that names with spaces survive.
 render_script="$logs/render.sbatch"
@@ -81,18 +101,34 @@ merge_script="$logs/merge.sbatch"
 } > "$merge_script.tmp"
 mv "$merge_script.tmp" "$merge_script"
 
-pending="$("$crowd" merge "$out" --pending "$shards")"
+# What was asked for, recorded in DIR: a resume must ask for the same job, or the shards already
+# there (complete, but of the earlier job) would be merged as if they were the new one's.
+request="$logs/request"
+{
+  printf 'scene %q crc %s\n' "$scene" "$(cksum < "$scene" | cut -d' ' -f1)"
+  printf 'shards %s by %s\n' "$shards" "$shard_by"
+  printf 'render'; for option in "${render_options[@]}"; do printf ' %q' "$option"; done; echo
+} > "$request.new"
+if [[ -f "$request" ]] && ! cmp -s "$request" "$request.new" && compgen -G "$out/shard-*-of-*" >/dev/null; then
+  echo "slurm_render: $out holds shards of another request:" >&2
+  diff "$request" "$request.new" | sed -n 's/^[<>] /  /p' >&2
+  rm -f "$request.new"
+  fail "render into a new folder, or remove $out/shard-*-of-* to start over"
+fi
+mv "$request.new" "$request"
+
+pending="$("$crowd" merge "$out" --pending "$shards")" || fail "crowd merge --pending failed (above); nothing was submitted"
 dependency=()
 if [[ -n "$pending" ]]; then
-  render_job="$(sbatch --parsable --job-name=crowd-render --array="$pending" \
-    --output="$logs/shard-%a.out" "${sbatch_options[@]}" "$render_script")"
+  render_job="$(sbatch --parsable --job-name=crowd-render --comment="$tag" --array="$pending" \
+    --output="$log_dir/shard-%a.out" "${sbatch_options[@]}" "$render_script")"
   render_job="${render_job%%;*}"
   dependency=(--dependency="afterok:$render_job")
   echo "render: job $render_job, shards $pending of $shards"
 else
   echo "render: every shard of $shards is complete; nothing to render"
 fi
-merge_job="$(sbatch --parsable --job-name=crowd-merge --output="$logs/merge.out" "${dependency[@]}" \
+merge_job="$(sbatch --parsable --job-name=crowd-merge --comment="$tag" --output="$log_dir/merge.out" "${dependency[@]}" \
   "${merge_options[@]}" "$merge_script")"
 merge_job="${merge_job%%;*}"
 echo "merge:  job $merge_job -> $out"

@@ -88,6 +88,27 @@ case "$case_name" in
     cp frames/poses.csv first-merge.csv
     expect_status "$(run merge frames)" 0
     cmp -s first-merge.csv frames/poses.csv || fail "a second merge wrote another dump"
+    # A merge of the same shards rendered again without a dump removes the earlier merge's dump:
+    # the folder never mixes two merges' files.
+    for i in 0 1 2; do expect_status "$(run render "$scene" "${job[@]}" -o frames --shard $i/3)" 0; done
+    expect_status "$(run merge frames)" 0
+    [[ ! -e frames/poses.csv ]] || fail "the earlier merge's dump is still there"
+    # A scene whose reach changes targets (tentacles fitted to their reach): the merged reach tally
+    # counts every character's frames over the whole job, as one run does.
+    tentacles=(--size 96x64 --frames 0-5)
+    expect_status "$(run render "$source/scenes/tentacles.json" "${tentacles[@]}" -o single-tentacles)" 0
+    for i in 0 1 2; do
+      expect_status "$(run render "$source/scenes/tentacles.json" "${tentacles[@]}" -o tentacles --shard $i/3)" 0
+    done
+    expect_status "$(run merge tentacles)" 0
+    python3 - tentacles/stats.json single-tentacles/stats.json <<'PY' || fail "tentacles: merged reach differs from the single run's"
+import json, sys
+merged, single = (json.load(open(p)) for p in sys.argv[1:3])
+assert single["reach"]["characters_affected"] > 0, "the scene no longer exercises the reach"
+assert merged["reach"] == single["reach"], (merged["reach"]["characters"][:2], single["reach"]["characters"][:2])
+assert merged["summary"]["frames_measured"] == 3, merged["summary"]  # each 2-frame shard's first left out
+PY
+    for f in single-tentacles/frame_*.png; do cmp -s "$f" "tentacles/${f#single-tentacles/}" || fail "tentacles: $f differs"; done
     # A video the shards ask for is made by the merge, from the merged frames.
     if command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null; then
       for i in 0 1; do expect_status "$(run render "$scene" "${job[@]}" -o video --shard $i/2 --video crowd.mp4)" 0; done
@@ -173,6 +194,26 @@ PY
     mkdir farm/shard-0-of-2
     refuse splits "holds shards of 2 different splits (of-2, of-3)"
     rmdir farm/shard-0-of-2
+    # Folders and manifests that are not what they seem.
+    mkdir farm/shard-0-of-0 farm/shard-0-of-99999999999
+    expect_status "$(run merge farm --pending 3)" 0; [[ -z "$(cat stdout)" ]] || fail "--pending said $(cat stdout)"
+    rmdir farm/shard-0-of-0 farm/shard-0-of-99999999999
+    expect_status "$(run merge farm --pending 0)" 2; expect_in stderr "--pending 0: expected a shard count from 1 to"
+    mv farm/shard-1-of-3 shard1.real; ln -s "$PWD/shard1.real" farm/shard-1-of-3
+    refuse linked-folder "farm/shard-1-of-3: is a symbolic link"
+    expect_status "$(run render "$scene" "${job[@]}" -o farm --shard 1/3)" 2; expect_in stderr "is a symbolic link; a shard writes only"
+    rm farm/shard-1-of-3; mv shard1.real farm/shard-1-of-3
+    mv farm/shard-2-of-3/manifest.json manifest.away; mkfifo farm/shard-2-of-3/manifest.json
+    expect_status "$(timeout 20 "$crowd" merge farm >stdout 2>stderr; echo $?)" 2
+    expect_in stderr "manifest.json: not a shard manifest (expected a regular file)"
+    rm farm/shard-2-of-3/manifest.json; echo '{"format": 1}' > farm/shard-2-of-3/manifest.json
+    refuse format-number "manifest.json: not a shard manifest (format is not"
+    mv manifest.away farm/shard-2-of-3/manifest.json
+    # Shards of two complete jobs: --pending cannot resolve that by rendering again.
+    cp -r farm/shard-2-of-3 shard2.bak
+    expect_status "$(run render "$scene" --characters 60 --size 160x96 --frames 0-7 -o farm --shard 2/3 --dump-poses poses.csv)" 0
+    expect_status "$(run merge farm --pending 3)" 2; expect_in stderr "farm/shard-2-of-3: part of another job than farm/shard-0-of-3"
+    rm -rf farm/shard-2-of-3; mv shard2.bak farm/shard-2-of-3
     # Now everything is there: the merge succeeds, and --pending lists nothing.
     expect_status "$(run merge farm)" 0
     expect_status "$(run merge farm --pending 3)" 0; [[ -z "$(cat stdout)" ]] || fail "--pending said $(cat stdout)"
@@ -185,6 +226,8 @@ PY
     expect_status "$(run render "$scene" "${job[@]}" -o bad --shard 0/2 --dump-poses sub/poses.csv)" 2; expect_in stderr "give a bare file name"
     expect_status "$(run render "$scene" "${job[@]}" -o bad --shard 0/2 --shard-by characters --video a.mp4)" 2; expect_in stderr "character shards render no frames"
     expect_status "$(run render "$scene" "${job[@]}" -o bad --shard 0/2 --export-bvh bvh)" 2; expect_in stderr "not merged across shards"
+    expect_status "$(run render "$scene" "${job[@]}" -o bad --shard 0/2 --dump-poses a.mp4 --video a.mp4)" 2; expect_in stderr "is also the --dump-poses output"
+    expect_status "$(run render "$scene" "${job[@]}" -o bad --dump-poses bad/a.mp4 --video a.mp4)" 2; expect_in stderr "is also the --dump-poses output"
     [[ ! -e bad ]] || fail "a refused shard wrote bad/"
     expect_status "$(run merge nothing-here)" 2; expect_in stderr "nothing-here: not a folder"
     mkdir empty; expect_status "$(run merge empty)" 2; expect_in stderr "no shards to merge" ;;
@@ -204,7 +247,17 @@ PY
     farm -o farm --shards 4 -- "${job[@]}" --dump-poses poses.csv
     expect_in farm.out "every shard of 4 is complete"
     wait_job "$merge_job"
-    [[ "$(job_state "$merge_job")" == COMPLETED ]] || fail "the second merge job: $(job_state "$merge_job")" ;;
+    [[ "$(job_state "$merge_job")" == COMPLETED ]] || fail "the second merge job: $(job_state "$merge_job")"
+    # Asking for another job into the same folder is refused, not merged from the old shards.
+    bash "$source/tools/slurm_render.sh" "$scene" --crowd "$crowd" -o farm --shards 4 -- --characters 60 --size 160x90 \
+      --frames 0-9 >farm.out 2>farm.err && fail "slurm_render.sh took another job into a folder of shards"
+    expect_in farm.err "holds shards of another request"
+    # So is a submission while the farm's jobs are still queued.
+    farm -o held --shards 2 --hold -- "${job[@]}"
+    bash "$source/tools/slurm_render.sh" "$scene" --crowd "$crowd" -o held --shards 2 -- "${job[@]}" >farm.out 2>farm.err \
+      && fail "slurm_render.sh submitted the same shards twice"
+    expect_in farm.err "are still queued or running"
+    scancel "$render_job" "$merge_job" ;;
   slurm_cancel_and_resume)
     cluster
     single single poses.csv

@@ -38,6 +38,7 @@ add_library(crowd_glm INTERFACE)
 target_link_libraries(crowd_glm INTERFACE glm::glm)
 target_compile_definitions(crowd_glm INTERFACE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 
+include(GNUInstallDirs)
 include(cmake/EmbedFiles.cmake)
 
 add_subdirectory(scenes)
@@ -48,6 +49,7 @@ add_subdirectory(assets)
 add_subdirectory(engine)
 add_subdirectory(engine/viewer)
 add_subdirectory(tools)
+include(cmake/Install.cmake)
 
 if(CROWD_BUILD_TESTS)
   enable_testing()

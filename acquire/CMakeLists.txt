@@ -12,5 +12,7 @@ target_link_libraries(crowd_opencv INTERFACE opencv_core opencv_imgproc opencv_i
                                              opencv_ximgproc)
 
 add_library(crowd_acquire STATIC ${acquire_sources})
-target_include_directories(crowd_acquire PUBLIC "${PROJECT_SOURCE_DIR}")
+target_include_directories(crowd_acquire PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+set_target_properties(crowd_acquire PROPERTIES EXPORT_NAME acquire)
+set_target_properties(crowd_opencv PROPERTIES EXPORT_NAME opencv)
 target_link_libraries(crowd_acquire PUBLIC crowd_retarget PRIVATE crowd_opencv crowd_warnings)

@@ -77,6 +77,8 @@ std::vector<std::string_view> names() {
 ")
   configure_file("${out_dir}/table.cpp.tmp" "${out_dir}/table.cpp" COPYONLY)
   add_library(${ARG_TARGET} STATIC ${sources} "${out_dir}/table.cpp")
-  target_include_directories(${ARG_TARGET} PUBLIC "${out_dir}/include")
+  # Only the program that embeds the files includes the generated header; an installed library
+  # that links this one needs its symbols, not its header.
+  target_include_directories(${ARG_TARGET} PUBLIC "$<BUILD_INTERFACE:${out_dir}/include>")
   target_compile_features(${ARG_TARGET} PUBLIC cxx_std_20)
 endfunction()

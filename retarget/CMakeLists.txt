@@ -3,7 +3,8 @@ file(GLOB retarget_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp"
 
 find_package(Threads REQUIRED)
 add_library(crowd_retarget STATIC ${retarget_sources})
-target_include_directories(crowd_retarget PUBLIC "${PROJECT_SOURCE_DIR}")
+target_include_directories(crowd_retarget PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+set_target_properties(crowd_retarget PROPERTIES EXPORT_NAME retarget)
 target_link_libraries(crowd_retarget
   PUBLIC crowd_glm nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE crowd_builtin_data crowd_warnings)

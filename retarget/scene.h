@@ -127,6 +127,12 @@ struct OverlaySpec {
   bool reach_spheres = false;  // each selected chain's reach about its chain root
 };
 
+// How the scene is seen: camera, light, ground, image size, frames and level-of-detail pixels.
+// These live here, beside the method's sections, although only engine/ draws with them: a scene
+// is one file the user edits, and it is read and validated completely, with file:line:column
+// messages, before a device is opened or anything is written, by every command that takes one
+// (the camera also places acquire/'s virtual capture rig, and crowd bench rescales the frames).
+// They are plain numbers, nothing of Vulkan; engine/frame_uniforms turns them into GPU data.
 struct CameraSpec {
   glm::vec3 position{0.0f, 6.0f, 18.0f};
   glm::vec3 target{0.0f, 0.8f, 0.0f};

@@ -1,4 +1,4 @@
-// `crowd bench [SCENE] --counts ... [--joints ...] [--frames N] [--warmup N] [--size WxH]
+// `crowd bench [SCENE] --counts ... [--joints ...] [--frame-count N] [--warmup N] [--size WxH]
 // [--no-render] -o DIR`: how the cost of a crowd frame grows with the number of characters and
 // with the length of the driven chains. For each point: the GPU compute time split into passes
 // (rest pose, curve mapping, IK, pose and bone instances), the render time and the whole-frame
@@ -305,7 +305,7 @@ int run_bench(const BenchOptions& options) {
   const std::vector<int> counts = parse_integer_list(options.counts, "--counts", 1, retarget::kMaxCharacters, "character counts");
   const std::vector<int> links =
       options.joints.empty() ? std::vector<int>{} : parse_integer_list(options.joints, "--joints", 2, 16, "chain lengths in joints");
-  if (options.frames < 1) throw retarget::InputError("--frames: expected at least 1");
+  if (options.frames < 1) throw retarget::InputError("--frame-count: expected at least 1");
   if (options.warmup < 0) throw retarget::InputError("--warmup: expected 0 or more");
   if (options.joints_count < 1) throw retarget::InputError("--joints-count: expected at least 1");
   if (options.cpu_sample < 1) throw retarget::InputError("--cpu-sample: expected at least 1");
@@ -390,7 +390,7 @@ Command add_bench_command(CLI::App& app) {
                       "Also sweep the chain length: tentacle links, comma-separated (2 … 16), e.g. 2,4,8,16");
   command->add_option("--joints-count", options->joints_count, "Characters in the chain-length sweep")
       ->capture_default_str();
-  command->add_option("--frames", options->frames, "Measured frames per point")->capture_default_str();
+  command->add_option("--frame-count", options->frames, "Measured frames per point")->capture_default_str();
   command->add_option("--warmup", options->warmup, "Frames rendered before measuring")->capture_default_str();
   command->add_option("--size", options->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   command->add_flag("--no-render", options->no_render, "Time the compute pass only");
@@ -408,7 +408,7 @@ Command add_bench_command(CLI::App& app) {
   command->add_option("-o,--output", options->output, "Output folder for results.json and results.csv")
       ->capture_default_str();
   // tools/benchmark.sh passes the full sweep and lets the user's own options override it.
-  for (const char* name : {"--counts", "--joints", "--joints-count", "--frames", "--warmup", "--size", "--cpu-sample",
+  for (const char* name : {"--counts", "--joints", "--joints-count", "--frame-count", "--warmup", "--size", "--cpu-sample",
                            "--capture", "--output"})
     command->get_option(name)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   add_gpu_options(*command, options->gpu);

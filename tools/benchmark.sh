@@ -5,7 +5,7 @@
 # run the kernel micro-benchmarks, draw the plots and write the report (benchmarks.md: every
 # figure, ratio and goal of the run), all into bench/ (or the folder given with -o or --output).
 # --update-docs also writes the report's measured part into docs/benchmarks.md and its plots
-# beside it. Other arguments go to `crowd bench` and override the sweep's, e.g. --frames 30 for
+# beside it. Other arguments go to `crowd bench` and override the sweep's, e.g. --frame-count 30 for
 # steadier medians or --counts 1000,10000 for a quick look. Takes about fifteen minutes on two
 # cores.
 set -euo pipefail
@@ -25,7 +25,7 @@ done
 cd "$root"
 mkdir -p -m 700 "${XDG_RUNTIME_DIR:=/tmp/crowd-runtime-$(id -u)}" && export XDG_RUNTIME_DIR
 build/release/tools/crowd bench --counts 100,300,1000,3000,10000,30000,100000,300000,1000000 \
-  --joints 2,4,8,16 --joints-count 10000 --frames 5 --warmup 2 --baselines --capture 60,600 \
+  --joints 2,4,8,16 --joints-count 10000 --frame-count 5 --warmup 2 --baselines --capture 60,600 \
   -o "$out" "${args[@]}"
 build/release/benchmarks/crowd_microbench --benchmark_out_format=json --benchmark_out="$out/microbench.json" \
   | tee "$out/microbench.txt"

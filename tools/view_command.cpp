@@ -1,5 +1,5 @@
 // `crowd view [SCENE]`: the real-time viewer (engine/viewer/). Options are validated before a
-// window opens; with --frames N it stops by itself after N presented frames, and --screenshot
+// window opens; with --frame-count N it stops by itself after N presented frames, and --screenshot
 // saves the last one as presented (read back from the swapchain), so it runs under xvfb-run in
 // tests. --script replays input events (engine/viewer/input_script.h) through the same code
 // path as a real mouse and keyboard.
@@ -53,11 +53,11 @@ int run_view(const ViewCli& cli) {
     height = size.height;
   }
   if (cli.frames) {
-    if (*cli.frames < 1) throw retarget::InputError("--frames " + std::to_string(*cli.frames) + ": expected at least 1");
+    if (*cli.frames < 1) throw retarget::InputError("--frame-count " + std::to_string(*cli.frames) + ": expected at least 1");
     options.frames = *cli.frames;
   }
   if (!cli.screenshot.empty()) {
-    if (!cli.frames) throw retarget::InputError("--screenshot needs --frames N: the screenshot is of the last frame");
+    if (!cli.frames) throw retarget::InputError("--screenshot needs --frame-count N: the screenshot is of the last frame");
     if (!cli.screenshot.ends_with(".png")) throw retarget::InputError("--screenshot " + cli.screenshot + ": expected a .png file");
     const auto folder = std::filesystem::absolute(cli.screenshot).parent_path();
     if (!std::filesystem::is_directory(folder))
@@ -86,7 +86,7 @@ int run_view(const ViewCli& cli) {
     std::erase_if(scene.overlays.characters, [&](int c) { return c >= *cli.characters; });
   }
   options.hud = !cli.no_hud;
-  // With --frames a run is a fixed sequence (tests, captures); otherwise playback follows the clock.
+  // With --frame-count a run is a fixed sequence (tests, captures); otherwise playback follows the clock.
   options.fixed_step = cli.frames.has_value();
   options.verbose = cli.verbose;
   options.stop_requested = interruption_requested;
@@ -134,7 +134,7 @@ Command add_view_command(CLI::App& app) {
   command->add_option("scene", cli->scene, "Scene file (default: the built-in default scene)");
   command->add_option("--present-mode", cli->present_mode, "fifo (vsync) | mailbox | immediate | fifo-relaxed")->capture_default_str();
   command->add_option("--size", cli->size, "Window size WxH (default: the scene's render size, at most 960x540 pixels on a software device such as lavapipe)");
-  command->add_option("--frames", cli->frames, "Close after N presented frames (playback then steps 1/fps per frame)");
+  command->add_option("--frame-count", cli->frames, "Close after N presented frames (playback then steps 1/fps per frame)");
   command->add_option("--screenshot", cli->screenshot, "Save the last presented frame (needs --frames) as this PNG");
   command->add_option("--script", cli->script, "Replay input events from this file (format: engine/viewer/input_script.h, README)");
   command->add_option("--record-to", cli->record_to, "Where a recorded (or saved) curve is written")->capture_default_str();

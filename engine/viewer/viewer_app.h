@@ -42,7 +42,7 @@ struct ViewerOptions {
   std::filesystem::path record_path = "recorded_curve.json";  // where a recording is saved
   bool hud = true;
   // Frame-locked clock: every frame advances playback (and a recording's sample times) by
-  // 1 / fps of the scene, so a run is the same every time. On with --frames or --script.
+  // 1 / fps of the scene, so a run is the same every time. On with --frame-count or --script.
   bool fixed_step = false;
   bool verbose = false;  // one line per rebuild and recording on stderr
   // Asked once a frame; true ends the loop as closing the window does (Ctrl-C in the terminal).

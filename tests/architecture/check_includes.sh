@@ -12,6 +12,18 @@ if hits=$(grep -rnE '#\s*include\s*[<"](vulkan/|GLFW/|engine/|acquire/|assets/|o
   echo "$hits"
   status=1
 fi
+# The method is independent of the GPU's data layout too; the only generated code it includes is
+# the embedded scene data (scenes/embedded.h).
+if hits=$(grep -rnE '#\s*include\s*[<"]shaders/' "$root/retarget"); then
+  echo "retarget/ must not include shaders/ (the GPU's layout is engine/'s to pack):"
+  echo "$hits"
+  status=1
+fi
+if hits=$(grep -rnE '#\s*include\s*"' "$root/retarget" | grep -vE '#\s*include\s*"(retarget/|scenes/embedded\.h")'); then
+  echo "retarget/ includes only retarget/ headers and the embedded scene data (scenes/embedded.h):"
+  echo "$hits"
+  status=1
+fi
 if hits=$(grep -rnE '#\s*include\s*[<"](vulkan/|GLFW/|engine/|volk|imgui)' "$root/acquire"); then
   echo "acquire/ must not include Vulkan, GLFW, Dear ImGui or engine/:"
   echo "$hits"

@@ -330,7 +330,7 @@ PY
   bench_smoke)
     # A small sweep: two counts and two chain lengths, a few frames, under validation. No timing
     # assertions: only that every point was measured and written.
-    expect_status "$(run bench --counts 50,200 --joints 3,6 --joints-count 64 --frames 2 --warmup 1 --size 64x64 \
+    expect_status "$(run bench --counts 50,200 --joints 3,6 --joints-count 64 --frame-count 2 --warmup 1 --size 64x64 \
       --cpu-sample 100 --validate -o out)" 0
     expect_in stdout "solves/s"
     python3 - out/results.json out/results.csv <<'PY' || fail "bench results"
@@ -705,7 +705,7 @@ PY
   bench_baselines_capture)
     # The reference programs and the capture measurement, under validation: every ratio is there
     # and positive, the capture's scratch frames are gone, the plots are drawn.
-    expect_status "$(run bench --counts 50 --frames 2 --warmup 1 --size 64x64 --cpu-sample 50 --baselines --capture 3 \
+    expect_status "$(run bench --counts 50 --frame-count 2 --warmup 1 --size 64x64 --cpu-sample 50 --baselines --capture 3 \
       --validate -o out)" 0
     expect_in stdout "render + PNG"
     python3 - out/results.json out/results.csv <<'PY' || fail "bench results"
@@ -761,7 +761,7 @@ PY
   bench_interrupted)
     # Ctrl-C during another long command (here between benchmark points): exit 130, one line,
     # and no results folder.
-    "$crowd" bench --counts 100,200,300,400,500,600 --frames 20 --warmup 1 --size 160x90 -o results >stdout 2>stderr &
+    "$crowd" bench --counts 100,200,300,400,500,600 --frame-count 20 --warmup 1 --size 160x90 -o results >stdout 2>stderr &
     pid=$!
     for _ in $(seq 300); do grep -q "benchmarking" stderr && break; sleep 0.1; done  # the first point is done
     kill -INT $pid; status=0; wait $pid || status=$?
@@ -896,9 +896,9 @@ PY
     expect_status "$(run view --help)" 0; expect_in stdout "--present-mode"; expect_in stdout "--script"
     expect_in stdout "--screenshot"; expect_in stdout "--record-to"
     expect_status "$(run view --present-mode vsync)" 2; expect_in stderr "--present-mode vsync: expected fifo"
-    expect_status "$(run view --screenshot shot.png)" 2; expect_in stderr "--screenshot needs --frames"
-    expect_status "$(run view --frames 2 --screenshot shot.jpg)" 2; expect_in stderr "expected a .png"
-    expect_status "$(run view --frames 0)" 2; expect_in stderr "--frames 0"
+    expect_status "$(run view --screenshot shot.png)" 2; expect_in stderr "--screenshot needs --frame-count"
+    expect_status "$(run view --frame-count 2 --screenshot shot.jpg)" 2; expect_in stderr "expected a .png"
+    expect_status "$(run view --frame-count 0)" 2; expect_in stderr "--frame-count 0"
     expect_status "$(run view --record-to take.csv)" 2; expect_in stderr "expected a .json"
     printf '0 move 10 10\n2 wiggle\n' > bad_script.txt
     expect_status "$(run view --script bad_script.txt)" 2; expect_in stderr "bad_script.txt:2: unknown event"
@@ -907,11 +907,11 @@ PY
     expect_only bad_script.txt ;;
   view_no_display)
     # No X display: a clear refusal (exit 2), not a crash.
-    status="$(env -u DISPLAY -u WAYLAND_DISPLAY "$crowd" view --frames 1 >stdout 2>stderr; echo $?)"
+    status="$(env -u DISPLAY -u WAYLAND_DISPLAY "$crowd" view --frame-count 1 >stdout 2>stderr; echo $?)"
     expect_status "$status" 2; expect_in stderr "no display" ;;
   view_screenshot)
     need_xvfb
-    expect_status "$(run_x view --validate --frames 5 --size 320x180 --screenshot shot.png)" 0
+    expect_status "$(run_x view --validate --frame-count 5 --size 320x180 --screenshot shot.png)" 0
     expect_in stdout "viewer: 5 frames, 300 characters"
     python3 - shot.png <<'PY' || fail "screenshot is not a 320x180 PNG"
 import struct, sys
@@ -923,7 +923,7 @@ PY
   view_record_script)
     # The shipped demo script records a figure eight through the viewer's UI and saves it.
     need_xvfb
-    expect_status "$(run_x view --validate --frames 110 --size 640x360 --characters 30 \
+    expect_status "$(run_x view --validate --frame-count 110 --size 640x360 --characters 30 \
                      --script "$source/scenes/scripts/record_figure_eight.txt" --record-to eight.json)" 0
     expect_in stdout "1 recording(s) saved"; expect_in stderr "saved to eight.json"
     python3 - eight.json <<'PY' || fail "eight.json is not the recorded figure eight"

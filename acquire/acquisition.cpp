@@ -12,8 +12,8 @@
 #include "acquire/frame_sequence.h"
 #include "acquire/marker_candidates.h"
 #include "acquire/tracking_preview.h"
-#include "retarget/float_text.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/float_text.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::acquire {
 namespace {

@@ -32,8 +32,8 @@
 
 #include "acquire/acquire_options.h"
 #include "acquire/capture_rig.h"
-#include "retarget/curve.h"
-#include "retarget/input_error.h"
+#include "retarget/method/curve.h"
+#include "retarget/scene/input_error.h"
 
 namespace cv {
 class Mat;

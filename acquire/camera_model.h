@@ -14,7 +14,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "retarget/scene.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::acquire {
 

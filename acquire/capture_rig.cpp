@@ -4,10 +4,10 @@
 
 #include <glm/geometric.hpp>
 
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/input_error.h"
-#include "retarget/motion_surface.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/method/motion_surface.h"
 
 namespace crowd::acquire {
 namespace {

@@ -4,7 +4,7 @@
 // itself (skeleton, chain, bone lengths as captured) and the frame rate.
 //
 // The motion plane is the chain-root frame's z = plane_z plane: the chain root's XY plane, facing
-// where the model faces, as a 2D stored curve's plane is (retarget/curve.h). The curve comes out
+// where the model faces, as a 2D stored curve's plane is (retarget/method/curve.h). The curve comes out
 // in that frame: origin at the chain root, the model's axes, metres.
 #pragma once
 #include <optional>
@@ -13,8 +13,8 @@
 #include <glm/vec3.hpp>
 
 #include "acquire/camera_model.h"
-#include "retarget/curve.h"
-#include "retarget/scene.h"
+#include "retarget/method/curve.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::acquire {
 

@@ -10,7 +10,7 @@
 
 #include "acquire/frame_sequence.h"
 #include "acquire/skeleton_path.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::acquire {
 namespace {

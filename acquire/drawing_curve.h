@@ -22,7 +22,7 @@
 
 #include <glm/vec2.hpp>
 
-#include "retarget/curve.h"
+#include "retarget/method/curve.h"
 
 namespace crowd::acquire {
 

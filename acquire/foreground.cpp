@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/background_segm.hpp>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::acquire {
 namespace {

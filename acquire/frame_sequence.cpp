@@ -12,8 +12,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "retarget/input_error.h"
-#include "retarget/text_file.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/text_file.h"
 
 namespace crowd::acquire {
 namespace {

@@ -1,4 +1,4 @@
-// Animation out: a scene's crowd, posed by the CPU reference (retarget/crowd_motion.h), as other
+// Animation out: a scene's crowd, posed by the CPU reference (retarget/method/crowd_motion.h), as other
 // tools read motion: one BVH per character, or one binary glTF (.glb) holding the whole crowd.
 //
 // What is exported, per character per frame: the root's world position and every joint's LOCAL
@@ -23,9 +23,9 @@
 #include <glm/vec3.hpp>
 
 #include "assets/bvh.h"
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::assets {
 

@@ -16,7 +16,7 @@
 // that is not a finite float, a Frame Time that is not > 0, an empty hierarchy.
 //
 // Writing: `write_bvh` produces text that `parse_bvh` reads back to the same joints, channels and
-// values, bit for bit (retarget/float_text.h): LF line ends, tab indentation, one row per frame.
+// values, bit for bit (retarget/scene/float_text.h): LF line ends, tab indentation, one row per frame.
 // An End Site's name is not written (the reader names it "<parent name>_end" again). The motion
 // must be one that `parse_bvh` could have returned (joints in file order, parents first, names
 // unique, one line each without surrounding blanks, channels 3 or 6 on every joint and none on an
@@ -55,7 +55,7 @@ struct BvhMotion {
 };
 
 BvhMotion parse_bvh(std::string_view text, const std::string& source);
-// Reads the file (retarget/text_file.h) and parses it with its path as the source.
+// Reads the file (retarget/scene/text_file.h) and parses it with its path as the source.
 BvhMotion load_bvh(const std::filesystem::path& path);
 std::string write_bvh(const BvhMotion& motion);
 

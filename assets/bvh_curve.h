@@ -1,4 +1,4 @@
-// The track of one BVH joint as a RawCurve (retarget/curve.h): mocap as the paper's initial motion
+// The track of one BVH joint as a RawCurve (retarget/method/curve.h): mocap as the paper's initial motion
 // curve (II.B.1), captured on the file's own skeleton as the standard model.
 //
 // Points: for each frame in [first_frame, last_frame], the joint's world position by forward
@@ -26,7 +26,7 @@
 #include <string>
 
 #include "assets/bvh.h"
-#include "retarget/curve.h"
+#include "retarget/method/curve.h"
 
 namespace crowd::assets {
 

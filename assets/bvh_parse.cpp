@@ -12,9 +12,9 @@
 #include <unordered_map>
 
 #include "assets/bvh.h"
-#include "retarget/input_error.h"
-#include "retarget/physical_limits.h"
-#include "retarget/text_file.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/physical_limits.h"
+#include "retarget/scene/text_file.h"
 
 namespace crowd::assets {
 namespace {
@@ -71,7 +71,7 @@ std::optional<BvhChannel> channel_named(std::string_view name) {
 
 // std::from_chars, plus the leading '+' that strtod-based writers may emit; nullopt unless the
 // whole text is one finite float of magnitude at most kMaxMagnitude, the range of every input
-// (retarget/physical_limits.h): offsets in any mocap unit and angles in degrees are far inside it.
+// (retarget/scene/physical_limits.h): offsets in any mocap unit and angles in degrees are far inside it.
 std::optional<float> finite_float(std::string_view text) {
   if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
   float value = 0.0f;

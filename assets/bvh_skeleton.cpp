@@ -9,7 +9,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::assets {
 namespace {

@@ -9,7 +9,7 @@
 // root offset is where it stands above its character's origin on the ground
 // (scenes/skeletons/humanoid.json's hips are 0.95 m up). The BVH rest pose is the offsets with
 // every rotation zero, which is the skeleton's own rest pose (identity rest rotations,
-// retarget/skeleton.h); the file's +Y up and +Z forward are the skeleton's. Each joint's radius is
+// retarget/scene/skeleton.h); the file's +Y up and +Z forward are the skeleton's. Each joint's radius is
 // a tenth of the longest bone meeting there (the bone ending at it and those starting from it),
 // at least 1 cm and at most 6 cm. No chains, no limits, no colours.
 // Errors (InputError "BVH skeleton NAME: ..."): `metres_per_unit` not finite and > 0, no joints,
@@ -20,7 +20,7 @@
 #include <string>
 
 #include "assets/bvh.h"
-#include "retarget/skeleton.h"
+#include "retarget/scene/skeleton.h"
 
 namespace crowd::assets {
 

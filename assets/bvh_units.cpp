@@ -6,7 +6,7 @@
 #include <system_error>
 
 #include "assets/bvh.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::assets {
 namespace {

@@ -5,8 +5,8 @@
 #include <unordered_set>
 
 #include "assets/bvh.h"
-#include "retarget/float_text.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/float_text.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::assets {
 namespace {

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <limits>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::assets {
 namespace {

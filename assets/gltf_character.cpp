@@ -9,8 +9,8 @@
 #include "assets/gltf_nodes.h"
 #include "assets/gltf_skin.h"
 #include "assets/gltf_texture.h"
-#include "retarget/input_error.h"
-#include "retarget/text_file.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/text_file.h"
 
 namespace crowd::assets {
 namespace {

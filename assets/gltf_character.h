@@ -1,5 +1,5 @@
 // A rigged, skinned glTF 2.0 character (.glb or .gltf) as the crowd uses it: its skin's joints as a
-// skeleton (retarget/skeleton.h) and its mesh, bound to that skeleton, in the character frame.
+// skeleton (retarget/scene/skeleton.h) and its mesh, bound to that skeleton, in the character frame.
 //
 // Frames: the glTF scene is posed in its default node transforms (the rest pose), with every
 // ancestor's transform applied (a Z-up file's root matrix included), then scaled by `units`
@@ -49,7 +49,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "retarget/skeleton.h"
+#include "retarget/scene/skeleton.h"
 
 namespace crowd::assets {
 

@@ -6,7 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "assets/kind_assets.h"
-#include "retarget/direction_math.h"
+#include "retarget/ik/direction_math.h"
 
 namespace crowd::assets {
 namespace {

@@ -11,7 +11,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "retarget/scene.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::assets {
 

@@ -4,7 +4,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/gtx/transform.hpp>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::assets {
 namespace {

@@ -10,7 +10,7 @@
 #include <tiny_gltf.h>
 
 #include "assets/gltf_nodes.h"
-#include "retarget/skeleton.h"
+#include "retarget/scene/skeleton.h"
 
 namespace crowd::assets {
 

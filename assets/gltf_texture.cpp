@@ -1,6 +1,6 @@
 #include "assets/gltf_texture.h"
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::assets {
 

@@ -1,10 +1,10 @@
-// The "bvh:" and "gltf:" skeletons of a scene's kinds (retarget/kind_asset.h): this room's readers,
+// The "bvh:" and "gltf:" skeletons of a scene's kinds (retarget/scene/kind_asset.h): this room's readers,
 // registered with retarget's registry. What each keeps besides the skeleton: a BVH its motion, a
 // glTF character its mesh, for the renderer and the exporters.
 #pragma once
 #include "assets/bvh.h"
 #include "assets/gltf_character.h"
-#include "retarget/kind_asset.h"
+#include "retarget/scene/kind_asset.h"
 
 namespace crowd::assets {
 

@@ -16,7 +16,7 @@
 #include "acquire/foreground.h"
 #include "acquire/frame_sequence.h"
 #include "acquire/marker_candidates.h"
-#include "retarget/skeleton.h"
+#include "retarget/scene/skeleton.h"
 
 namespace {
 

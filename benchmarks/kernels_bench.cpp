@@ -7,14 +7,14 @@
 #include <benchmark/benchmark.h>
 #include <glm/geometric.hpp>
 
-#include "retarget/cusps.h"
-#include "retarget/grid_mapping.h"
-#include "retarget/ik_chain.h"
-#include "retarget/ik_fabrik.h"
-#include "retarget/ik_two_bone.h"
-#include "retarget/skeleton.h"
-#include "retarget/vector_curve_builder.h"
-#include "retarget/vectorize.h"
+#include "retarget/method/cusps.h"
+#include "retarget/method/grid_mapping.h"
+#include "retarget/ik/ik_chain.h"
+#include "retarget/ik/ik_fabrik.h"
+#include "retarget/ik/ik_two_bone.h"
+#include "retarget/scene/skeleton.h"
+#include "retarget/method/vector_curve_builder.h"
+#include "retarget/method/vectorize.h"
 
 namespace {
 

@@ -23,8 +23,8 @@
 #include "engine/pipeline.h"
 #include "engine/render_target.h"
 #include "engine/unique_handle.h"
-#include "retarget/crowd.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/scene/scene.h"
 #include "shaders/shared/gpu_types.h"
 
 namespace crowd::engine {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/vulkan_error.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::engine {
 

@@ -8,10 +8,10 @@
 #include <glm/gtc/packing.hpp>
 
 #include "engine/skinned_meshes.h"
-#include "retarget/curve_sampling.h"
-#include "retarget/ik_two_bone.h"
-#include "retarget/input_error.h"
-#include "retarget/skeleton_geometry.h"
+#include "retarget/method/curve_sampling.h"
+#include "retarget/ik/ik_two_bone.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/skeleton_geometry.h"
 
 namespace crowd::engine {
 namespace {
@@ -114,7 +114,7 @@ void pack_kinds(const retarget::Scene& scene, const retarget::CrowdMotion& motio
       out.mirrored = drives[static_cast<std::size_t>(d)].mirrored ? CROWD_DRIVE_MIRRORED : 0u;
       out.pole = glm::vec4(chain.pole.value_or(glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f);
       if (scene.motion.enabled) {
-        // The curve meshed with this kind's target cells (retarget/target_surface.h).
+        // The curve meshed with this kind's target cells (retarget/method/target_surface.h).
         const retarget::SourceGrid grid =
             retarget::source_grid_for(kind.target, motion.curve(drives[static_cast<std::size_t>(d)].mirrored).grid);
         out.source_grid = pack_grid(grid);

@@ -1,5 +1,5 @@
 // The crowd as the GPU reads it (shaders/shared/gpu_types.h), packed once from a scene, its
-// characters and the CPU side of the motion (retarget/crowd_motion.h): the skeleton table of
+// characters and the CPU side of the motion (retarget/method/crowd_motion.h): the skeleton table of
 // every kind, the chains, the stored curve, and per character its parameters, bone scales and
 // driven chains. Memory is O(curve + characters × joints): the curve is stored once.
 //
@@ -11,9 +11,9 @@
 #include <span>
 #include <vector>
 
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/scene.h"
 #include "shaders/shared/gpu_types.h"
 
 namespace crowd::engine {

@@ -17,7 +17,7 @@
 #include "engine/pipeline.h"
 #include "engine/skinned_meshes.h"
 #include "engine/vulkan_error.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::engine {
 

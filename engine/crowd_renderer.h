@@ -25,9 +25,9 @@
 #include "engine/render_target.h"
 #include "engine/timestamps.h"
 #include "engine/unique_handle.h"
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/scene.h"
 #include "shaders/shared/gpu_types.h"
 
 namespace crowd::engine {

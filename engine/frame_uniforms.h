@@ -4,7 +4,7 @@
 #pragma once
 #include <vulkan/vulkan.h>
 
-#include "retarget/scene.h"
+#include "retarget/scene/scene.h"
 #include "shaders/shared/gpu_types.h"
 
 namespace crowd::engine {

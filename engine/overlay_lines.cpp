@@ -5,8 +5,8 @@
 
 #include "engine/pipeline.h"
 #include "engine/render_target.h"
-#include "retarget/curve_sampling.h"
-#include "retarget/grid_mapping.h"
+#include "retarget/method/curve_sampling.h"
+#include "retarget/method/grid_mapping.h"
 
 namespace crowd::engine {
 namespace {

@@ -2,7 +2,7 @@
 // curve (the stored curve carried through its grid mapping, before the reach clamp) and its
 // target surface grid, plus the stored curve itself at the first selected character's chain
 // root. They do not move (the mapping is fixed per character), so the lines are built on the
-// CPU with the reference code (retarget/grid_mapping.h), when the selection changes, and drawn
+// CPU with the reference code (retarget/method/grid_mapping.h), when the selection changes, and drawn
 // as one line list by a pipeline made once.
 #pragma once
 #include <cstdint>
@@ -15,9 +15,9 @@
 #include "engine/buffer.h"
 #include "engine/context.h"
 #include "engine/unique_handle.h"
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/scene.h"
 #include "shaders/shared/gpu_types.h"
 
 namespace crowd::engine {

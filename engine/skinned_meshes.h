@@ -21,8 +21,8 @@
 #include "engine/context.h"
 #include "engine/image.h"
 #include "engine/unique_handle.h"
-#include "retarget/crowd.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/scene/scene.h"
 #include "shaders/shared/gpu_types.h"
 
 namespace crowd::engine {

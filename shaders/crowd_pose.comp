@@ -1,6 +1,6 @@
 #version 460
 // The crowd frame's compute pass, one invocation per CROWD_POSE_CHARACTERS_PER_INVOCATION characters (paper II.B steps 4–7 and II.B.3
-// on the GPU; the CPU reference is retarget/crowd_motion.h):
+// on the GPU; the CPU reference is retarget/method/crowd_motion.h):
 //   1. rest pose of the character's kind with its bone scales (character frame);
 //   2. per driven chain: sample the ONE stored curve at the character's time, map it through
 //      the kind's grid onto the character's target surface, clamp it to the chain's reach (or

@@ -9,8 +9,8 @@
 
 #include "assets/animation_export.h"
 #include "engine/atomic_file.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/input_error.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/input_error.h"
 #include "tools/output_paths.h"
 
 namespace crowd::tools {

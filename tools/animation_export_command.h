@@ -17,8 +17,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "retarget/crowd.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/scene/scene.h"
 #include "tools/output_folder.h"
 
 namespace crowd::tools {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "engine/crowd_renderer.h"
-#include "retarget/crowd.h"
+#include "retarget/scene/crowd.h"
 #include "tools/frame_capture.h"
 #include "tools/interruption.h"
 #include "tools/output_folder.h"

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/context.h"
-#include "retarget/scene.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::tools {
 

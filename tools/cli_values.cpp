@@ -5,8 +5,8 @@
 #include <optional>
 #include <string_view>
 
-#include "retarget/input_error.h"
-#include "retarget/scene.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::tools {
 

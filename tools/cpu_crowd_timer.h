@@ -1,13 +1,13 @@
-// The CPU reference's time for one crowd frame (retarget/crowd_motion.h: every drive of every
+// The CPU reference's time for one crowd frame (retarget/method/crowd_motion.h: every drive of every
 // character solved and posed), on a fixed pool of threads that take chunks of characters from a
 // shared counter: what `crowd bench` compares the GPU with.
 #pragma once
 #include <span>
 #include <vector>
 
-#include "retarget/character_retarget.h"
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
+#include "retarget/method/character_retarget.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
 
 namespace crowd::tools {
 

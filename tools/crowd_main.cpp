@@ -13,7 +13,7 @@
 #include "assets/kind_assets.h"
 #include "engine/atomic_file.h"
 #include "engine/vulkan_error.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tools/commands.h"
 #include "tools/error_text.h"
 #include "tools/exit_codes.h"

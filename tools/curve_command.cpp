@@ -21,12 +21,12 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/atomic_file.h"
-#include "retarget/curve_csv.h"
-#include "retarget/dominant_point_metrics.h"
-#include "retarget/float_text.h"
-#include "retarget/input_error.h"
-#include "retarget/text_file.h"
-#include "retarget/vector_curve_builder.h"
+#include "retarget/scene/curve_csv.h"
+#include "retarget/method/dominant_point_metrics.h"
+#include "retarget/scene/float_text.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/text_file.h"
+#include "retarget/method/vector_curve_builder.h"
 #include "tools/commands.h"
 #include "tools/curve_figures.h"
 #include "tools/curve_from_bvh.h"

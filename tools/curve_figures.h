@@ -7,11 +7,11 @@
 #include <CLI/CLI.hpp>
 #include <glm/vec3.hpp>
 
-#include "retarget/character_retarget.h"
-#include "retarget/curve.h"
-#include "retarget/reach_fit.h"
-#include "retarget/vector_curve.h"
-#include "retarget/vector_curve_builder.h"
+#include "retarget/method/character_retarget.h"
+#include "retarget/method/curve.h"
+#include "retarget/method/reach_fit.h"
+#include "retarget/method/vector_curve.h"
+#include "retarget/method/vector_curve_builder.h"
 
 namespace crowd::tools {
 

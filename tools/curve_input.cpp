@@ -8,11 +8,11 @@
 #include <glm/geometric.hpp>
 #include <glm/vector_relational.hpp>
 
-#include "retarget/curve_csv.h"
-#include "retarget/float_text.h"
-#include "retarget/input_error.h"
-#include "retarget/physical_limits.h"
-#include "retarget/skeleton.h"
+#include "retarget/scene/curve_csv.h"
+#include "retarget/scene/float_text.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/physical_limits.h"
+#include "retarget/scene/skeleton.h"
 #include "tools/standard_model.h"
 
 namespace crowd::tools {
@@ -57,7 +57,7 @@ retarget::RawCurve read_curve_input(const CurveInputOptions& options) {
   retarget::RawCurve curve = retarget::load_curve_csv(options.path, csv);
   for (auto& p : curve.points) p *= options.units;
   for (float& length : curve.model.bone_lengths) length *= options.units;
-  // In metres, the samples must still lie in the range every input does (retarget/physical_limits.h).
+  // In metres, the samples must still lie in the range every input does (retarget/scene/physical_limits.h).
   for (const auto& p : curve.points)
     if (!(glm::all(glm::lessThanEqual(glm::abs(p), glm::vec3(retarget::kMaxMagnitude)))))
       throw retarget::InputError("--units " + retarget::float_text(options.units) + ": the samples of " + options.path +
@@ -65,7 +65,7 @@ retarget::RawCurve read_curve_input(const CurveInputOptions& options) {
                                  " m, more than the " + retarget::float_text(retarget::kMaxMagnitude) + " m an input may");
   if (options.closed == "auto") curve.closed = ends_meet(curve);
   // Closed contours are often written with their first sample repeated at the end; a closed
-  // RawCurve does not repeat it (retarget/curve.h), or the seam would get a zero-length segment.
+  // RawCurve does not repeat it (retarget/method/curve.h), or the seam would get a zero-length segment.
   if (curve.closed && curve.points.size() > 3 && glm::distance(curve.points.back(), curve.points.front()) <= 1e-6f) {
     curve.points.pop_back();
     curve.times.pop_back();

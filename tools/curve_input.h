@@ -5,7 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "retarget/curve.h"
+#include "retarget/method/curve.h"
 
 namespace crowd::tools {
 

@@ -7,14 +7,14 @@
 
 #include <glm/geometric.hpp>
 
-#include "retarget/character_retarget.h"
-#include "retarget/curve_sampling.h"
-#include "retarget/grid_mapping.h"
-#include "retarget/input_error.h"
-#include "retarget/reach_drop.h"
-#include "retarget/scene.h"
-#include "retarget/skeleton.h"
-#include "retarget/text_file.h"
+#include "retarget/method/character_retarget.h"
+#include "retarget/method/curve_sampling.h"
+#include "retarget/method/grid_mapping.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/method/reach_drop.h"
+#include "retarget/scene/scene.h"
+#include "retarget/scene/skeleton.h"
+#include "retarget/scene/text_file.h"
 #include "tools/cli_values.h"
 #include "tools/curve_figures.h"
 #include "tools/figure_support.h"

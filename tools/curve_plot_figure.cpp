@@ -8,7 +8,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "retarget/segment_distance.h"
+#include "retarget/method/segment_distance.h"
 #include "tools/curve_figures.h"
 #include "tools/figure_support.h"
 

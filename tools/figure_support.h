@@ -8,8 +8,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "retarget/motion_surface.h"
-#include "retarget/vector_curve.h"
+#include "retarget/method/motion_surface.h"
+#include "retarget/method/vector_curve.h"
 #include "tools/svg_canvas.h"
 
 namespace crowd::tools::figures {

@@ -8,7 +8,7 @@
 
 #include <zlib.h>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::tools {
 

@@ -25,7 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/atomic_file.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/exit_codes.h"

@@ -3,8 +3,8 @@
 #include <system_error>
 
 #include "engine/atomic_file.h"
-#include "retarget/input_error.h"
-#include "retarget/input_files.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/input_files.h"
 
 namespace crowd::tools {
 

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/atomic_file.h"
-#include "retarget/character_retarget.h"
-#include "retarget/float_text.h"
+#include "retarget/method/character_retarget.h"
+#include "retarget/scene/float_text.h"
 
 namespace crowd::tools {
 namespace {

@@ -1,5 +1,5 @@
 // `crowd render --dump-poses FILE`: every character's joint world positions (read back from the
-// GPU), its joints' local rotations (from the CPU reference, retarget/crowd_motion.h: the GPU
+// GPU), its joints' local rotations (from the CPU reference, retarget/method/crowd_motion.h: the GPU
 // keeps rotations only for kinds drawn as skinned meshes) and its effector targets, per frame,
 // for use in other tools (format: docs/pose_dump.md). FILE ending in .csv gets CSV; anything else
 // gets JSON lines. The file is written under a temporary name and renamed into place by
@@ -15,9 +15,9 @@
 #include <glm/vec3.hpp>
 
 #include "assets/animation_export.h"
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/scene.h"
 #include "shaders/shared/gpu_types.h"
 
 namespace crowd::tools {

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/crowd_gpu_data.h"
-#include "retarget/crowd.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/scene/scene.h"
 #include "shaders/shared/gpu_types.h"
 
 namespace crowd::tools {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tools/frame_statistics.h"
 
 namespace crowd::tools {

@@ -2,7 +2,7 @@
 
 #include <string_view>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tools/cli_values.h"
 
 namespace crowd::tools {

@@ -5,7 +5,7 @@
 #include <system_error>
 
 #include "engine/atomic_file.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tools/file_checksum.h"
 
 namespace crowd::tools {

@@ -1,7 +1,7 @@
 #include "tools/standard_model.h"
 
-#include "retarget/float_text.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/float_text.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::tools {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "retarget/curve.h"
-#include "retarget/skeleton.h"
+#include "retarget/method/curve.h"
+#include "retarget/scene/skeleton.h"
 
 namespace crowd::tools {
 

@@ -6,8 +6,8 @@
 #include <charconv>
 #include <sstream>
 
-#include "retarget/input_error.h"
-#include "retarget/text_file.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/text_file.h"
 
 namespace crowd::engine::viewer {
 namespace {

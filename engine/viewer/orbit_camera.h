@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-#include "retarget/scene.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::engine::viewer {
 

@@ -7,8 +7,8 @@
 #include <glm/vec3.hpp>
 
 #include "engine/viewer/orbit_camera.h"
-#include "retarget/crowd.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/scene/scene.h"
 #include "shaders/shared/gpu_types.h"
 
 namespace crowd::engine::viewer {

@@ -8,8 +8,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "retarget/crowd.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::engine::viewer {
 

@@ -4,7 +4,7 @@
 
 #include "engine/image.h"
 #include "engine/vulkan_error.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::engine::viewer {
 namespace {

@@ -12,9 +12,9 @@
 #include "engine/vulkan_error.h"
 #include "engine/viewer/picking.h"
 #include "engine/viewer/record_layout.h"
-#include "retarget/curve_sampling.h"
-#include "retarget/input_error.h"
-#include "retarget/vector_curve.h"
+#include "retarget/method/curve_sampling.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/method/vector_curve.h"
 
 namespace crowd::engine::viewer {
 namespace {

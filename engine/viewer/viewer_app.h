@@ -27,10 +27,10 @@
 #include "engine/viewer/orbit_camera.h"
 #include "engine/viewer/presenter.h"
 #include "engine/viewer/window.h"
-#include "retarget/crowd.h"
-#include "retarget/curve_recorder.h"
-#include "retarget/scene.h"
-#include "retarget/vector_curve_builder.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/curve_recorder.h"
+#include "retarget/scene/scene.h"
+#include "retarget/method/vector_curve_builder.h"
 
 namespace crowd::engine::viewer {
 

@@ -9,7 +9,7 @@
 
 #include "engine/camera.h"
 #include "engine/viewer/viewer_app.h"
-#include "retarget/curve_sampling.h"
+#include "retarget/method/curve_sampling.h"
 
 namespace crowd::engine::viewer {
 namespace {

@@ -1,4 +1,4 @@
-// GLSL twin of retarget/direction_math.h: unit directions and the rotations between them.
+// GLSL twin of retarget/ik/direction_math.h: unit directions and the rotations between them.
 #ifndef CROWD_DIRECTION_MATH_GLSL
 #define CROWD_DIRECTION_MATH_GLSL
 #include "quat.glsl"

@@ -1,8 +1,8 @@
-// GLSL twin of the CPU reference IK (retarget/ik_chain.h, ik_two_bone.h, ik_fabrik.h): the
+// GLSL twin of the CPU reference IK (retarget/ik/ik_chain.h, ik_two_bone.h, ik_fabrik.h): the
 // analytic two-bone solve and FABRIK with joint limits, operation for operation, so that the GPU
 // crowd matches the CPU reference to float rounding. The chain being solved lives in private
 // globals (one invocation solves one chain at a time); the chain root's parent frame is the
-// character's (identity), as in retarget/character_retarget.h.
+// character's (identity), as in retarget/method/character_retarget.h.
 #ifndef CROWD_IK_GLSL
 #define CROWD_IK_GLSL
 #include "joint_limits.glsl"
@@ -48,7 +48,7 @@ uint ik_classify(float error, float tolerance, float target_distance, bool limit
   return limited ? CROWD_IK_LIMITED : CROWD_IK_ITERATION_CAP;
 }
 
-// ---- Two-bone (retarget/ik_two_bone.h), soften 0 -------------------------------------------
+// ---- Two-bone (retarget/ik/ik_two_bone.h), soften 0 -------------------------------------------
 
 struct TwoBoneHinge {
   vec3 reference;  // f(0)
@@ -95,7 +95,7 @@ bool into_hinge_range(TwoBoneHinge hinge, inout float angle) {
 }
 
 // d(θ)² = base + k cos(θ − φ) (law: x base, y k, z φ; lengths: l1, l2, m = l2 ρ), evaluated as
-// retarget/ik_two_bone.cpp does, without the cancellation near a fold.
+// retarget/ik/ik_two_bone.cpp does, without the cancellation near a fold.
 float law_distance(vec3 law, vec3 lengths, float angle) {
   float mc = lengths.z * cos(angle - law.z);
   return sqrt(max((lengths.x + mc) * (lengths.x + mc) + (lengths.y - mc) * (lengths.y + mc), 0.0));
@@ -180,7 +180,7 @@ IkResultGpu solve_two_bone(vec3 target, vec3 pole) {
   return result;
 }
 
-// ---- Shared by the iterative solvers (retarget/ik_chain.cpp, ik_detail) ---------------------
+// ---- Shared by the iterative solvers (retarget/ik/ik_chain.cpp, ik_detail) ---------------------
 
 vec3 bone_direction(uint i, vec3 fallback) { return safe_normalize(chain_p[i + 1u] - chain_p[i], fallback); }
 
@@ -256,7 +256,7 @@ void bend_if_straight(vec3 target) {
   }
 }
 
-// ---- FABRIK (retarget/ik_fabrik.cpp) ---------------------------------------------------------
+// ---- FABRIK (retarget/ik/ik_fabrik.cpp) ---------------------------------------------------------
 
 void fabrik_place_inward(vec3 target) {
   uint n = chain_bones;
@@ -299,7 +299,7 @@ IkResultGpu solve_fabrik(vec3 target, float tolerance, uint max_iterations) {
   bool limited = place_outward(0u, kQuatIdentity);
   result.error = length(chain_p[n] - target);
   uint stuck = 0u;
-#define CROWD_STUCK_PASSES 1u  // retarget/ik_chain.h kStuckPasses
+#define CROWD_STUCK_PASSES 1u  // retarget/ik/ik_chain.h kStuckPasses
   while (result.error > tolerance && result.iterations < max_iterations) {
     ++result.iterations;
     vec3 previous = chain_p[n];
@@ -309,14 +309,14 @@ IkResultGpu solve_fabrik(vec3 target, float tolerance, uint max_iterations) {
     limited = place_outward(0u, kQuatIdentity);
     result.error = length(chain_p[n] - target);
     if (length(chain_p[n] - previous) < 1e-3 * tolerance) break;
-    stuck = limited && result.error >= previous_error ? stuck + 1u : 0u;  // retarget/ik_chain.h
+    stuck = limited && result.error >= previous_error ? stuck + 1u : 0u;  // retarget/ik/ik_chain.h
     if (stuck >= CROWD_STUCK_PASSES) break;
   }
   result.status = ik_classify(result.error, tolerance, distance, limited);
   return result;
 }
 
-// G_i of the posed chain (retarget/ik_chain.h, chain_rotations).
+// G_i of the posed chain (retarget/ik/ik_chain.h, chain_rotations).
 void chain_rotations() {
   vec4 frame = kQuatIdentity;
   for (uint i = 0u; i < chain_bones; ++i) {

@@ -1,4 +1,4 @@
-// GLSL twin of retarget/joint_limits.h: hinge and cone limits, nearest allowed direction.
+// GLSL twin of retarget/ik/joint_limits.h: hinge and cone limits, nearest allowed direction.
 #ifndef CROWD_JOINT_LIMITS_GLSL
 #define CROWD_JOINT_LIMITS_GLSL
 #include "direction_math.glsl"

@@ -1,4 +1,4 @@
-// GLSL twin of the per-character mapping step (retarget/curve_sampling.h, grid_mapping.h,
+// GLSL twin of the per-character mapping step (retarget/method/curve_sampling.h, grid_mapping.h,
 // reach.h): sample the ONE stored curve, map the sample through the grid onto the character's
 // motion surface, clamp it to the chain's reach. Needs the motion bindings (crowd_bindings.glsl).
 #ifndef CROWD_MOTION_GLSL
@@ -33,7 +33,7 @@ vec3 curve_at_local_time(float local_time) {
 // C's fmod for a finite x and y > 0 (GLSL's mod floors instead of truncating).
 float fmod_c(float x, float y) { return x - y * trunc(x / y); }
 
-// played_time (retarget/curve_sampling.h): x the local time after the first vertex, y the
+// played_time (retarget/method/curve_sampling.h): x the local time after the first vertex, y the
 // direction of play (+1, or −1 on a ping-pong's way back).
 vec2 played_time(float time) {
   uint count = motion.curve_info.x;
@@ -107,7 +107,7 @@ float signed_height(Surface s, vec3 p) {
   return length(p - s.center) - s.radius;
 }
 
-const float kOnGridLineTolerance = 1e-4;  // retarget/grid_mapping.h
+const float kOnGridLineTolerance = 1e-4;  // retarget/method/grid_mapping.h
 
 bool snap_to_border(inout float fraction) {
   if (abs(fraction) <= kOnGridLineTolerance) { fraction = 0.0; return true; }
@@ -115,7 +115,7 @@ bool snap_to_border(inout float fraction) {
   return false;
 }
 
-// map_point (retarget/grid_mapping.cpp): the paper's cases (a) node, (b) grid line, (c) cell,
+// map_point (retarget/method/grid_mapping.cpp): the paper's cases (a) node, (b) grid line, (c) cell,
 // which `mapping_case` reports (0, 1, 2). `cells`: the grids' columns and rows.
 vec3 map_point(Surface source, vec4 source_grid, uvec2 cells_count, Surface target, vec4 target_grid,
                float height_scale, vec3 p, out uint mapping_case) {
@@ -181,7 +181,7 @@ vec3 map_curve_point(Mapping m, vec3 p) {
 }
 
 // The unit direction in the plane of the axis and `direction`, `angle` from the axis
-// (retarget/reach.cpp; the fallback direction is straight down).
+// (retarget/method/reach.cpp; the fallback direction is straight down).
 vec3 at_reach_angle(vec3 direction, vec3 axis, float angle) {
   vec3 side = direction - axis * dot(axis, direction);
   if (length(side) < 1e-12) side = vec3(0.0, -1.0, 0.0) - axis * dot(axis, vec3(0.0, -1.0, 0.0));
@@ -189,7 +189,7 @@ vec3 at_reach_angle(vec3 direction, vec3 axis, float angle) {
   return axis * cos(angle) + normalize(side) * sin(angle);
 }
 
-// within_reach (retarget/reach.h) about the origin of the chain-root frame: reach x min, y max
+// within_reach (retarget/method/reach.h) about the origin of the chain-root frame: reach x min, y max
 // distance, z the largest and w the least angle from unit `axis`.
 bool within_reach(vec3 p, vec4 reach, vec3 axis) {
   float distance = length(p);
@@ -199,7 +199,7 @@ bool within_reach(vec3 p, vec4 reach, vec3 axis) {
   return angle <= reach.z + 1e-6 && angle >= reach.w - 1e-6;
 }
 
-// clamp_to_reach (retarget/reach.h) about the origin of the chain-root frame.
+// clamp_to_reach (retarget/method/reach.h) about the origin of the chain-root frame.
 bool clamp_to_reach(inout vec3 p, vec4 reach, vec3 axis) {
   float distance = length(p);
   vec3 direction = distance > 0.0 ? p / distance : vec3(0.0, -1.0, 0.0);
@@ -226,7 +226,7 @@ bool clamp_to_reach(inout vec3 p, vec4 reach, vec3 axis) {
   return moved;
 }
 
-// drop_unreachable (retarget/reach_drop.h): the last reachable target behind the mapped point,
+// drop_unreachable (retarget/method/reach_drop.h): the last reachable target behind the mapped point,
 // walking back along the played curve. Returns the target; `dropped` when it is one held behind,
 // `clamped` when nothing on the curve was reachable and the point was clamped instead.
 float knot_time(uint i) {
@@ -260,7 +260,7 @@ vec3 drop_unreachable(Mapping m, vec4 reach, vec3 axis, float time, vec3 mapped,
   float budget = length_s;
   bool closed = motion.timing.z != 0.0;
   uint mode = motion.curve_info.y;
-  int steps = 2 * (int(motion.curve_info.x) + (closed ? 1 : 0)) + 4;  // as retarget/reach_drop.cpp
+  int steps = 2 * (int(motion.curve_info.x) + (closed ? 1 : 0)) + 4;  // as retarget/method/reach_drop.cpp
   for (int step = 0; step < steps && budget > 0.0; ++step) {
     int k = knot_behind(local, direction);
     if (k < 0) {
@@ -283,14 +283,14 @@ vec3 drop_unreachable(Mapping m, vec4 reach, vec3 axis, float time, vec3 mapped,
     if (abs(next - local) > budget) next = local - direction * budget;
     budget -= abs(next - local);
     float outside = local;
-    for (int s = 1; s <= 8; ++s) {  // retarget/reach_drop.h kDropSubsteps
+    for (int s = 1; s <= 8; ++s) {  // retarget/method/reach_drop.h kDropSubsteps
       float at = local + (next - local) * (float(s) / 8.0);
       if (!within_reach(map_curve_point(m, curve_at_local_time(at)), reach, axis)) {
         outside = at;
         continue;
       }
       float inside = at;
-      for (int b = 0; b < 20; ++b) {  // retarget/reach_drop.h kDropBisections
+      for (int b = 0; b < 20; ++b) {  // retarget/method/reach_drop.h kDropBisections
         float middle = 0.5 * (inside + outside);
         if (within_reach(map_curve_point(m, curve_at_local_time(middle)), reach, axis)) inside = middle; else outside = middle;
       }

@@ -127,7 +127,7 @@ struct FrameUniforms {
   CROWD_ALIGN16 BufferAddresses addresses;
 };
 
-// A motion surface (retarget/motion_surface.h) as the GPU reads it.
+// A motion surface (retarget/method/motion_surface.h) as the GPU reads it.
 struct SurfaceGpu {
   CROWD_ALIGN16 vec4 origin;  // plane: p(0,0); w: kind (0 plane, 1 sphere)
   CROWD_ALIGN16 vec4 center;  // sphere: xyz centre, w radius (m)
@@ -154,7 +154,7 @@ struct SkeletonJoint {
   uint color_rgba8;               // 0: the character's tint; else this bone's own colour (linear RGBA8)
   float sphere_radius;            // radius of the sphere drawn at this joint (m); 0: none
   uint draws_parent_sphere;       // 1: this bone also draws its parent's sphere (the root's first bone)
-  CROWD_ALIGN16 vec3 limit_axis;  // the joint's limit (retarget/joint_limits.h), parent frame
+  CROWD_ALIGN16 vec3 limit_axis;  // the joint's limit (retarget/ik/joint_limits.h), parent frame
   uint limit_kind;                // 0 none, 1 hinge, 2 cone
   float limit_min;                // rad (hinge)
   float limit_max;                // rad (hinge max; cone half-angle)
@@ -215,7 +215,7 @@ struct CharacterGpu {
 };
 
 // One driven chain of one character, everything make_character_retarget fixed once
-// (retarget/character_retarget.h), in the character's chain-root frame.
+// (retarget/method/character_retarget.h), in the character's chain-root frame.
 struct DriveGpu {
   CROWD_ALIGN16 vec3 chain_root;   // character frame (m)
   float height_scale;              // the bone-length ratio
@@ -223,7 +223,7 @@ struct DriveGpu {
   CROWD_ALIGN16 vec4 target_grid;  // xy (u0, v0), zw cell size
   CROWD_ALIGN16 vec4 reach;        // x min, y max reach (m), z the sector's largest and w its least
                                    // angle from its axis (rad; π and 0: all directions;
-                                   // retarget/reach.h)
+                                   // retarget/method/reach.h)
   CROWD_ALIGN16 vec4 reach_axis;   // xyz the sector's unit axis (chain-root frame), w unused
 };
 

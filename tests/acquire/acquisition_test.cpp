@@ -8,7 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "acquire/frame_sequence.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tests/acquire/synthetic_frames.h"
 
 namespace crowd::acquire {

@@ -7,7 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "engine/camera.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::acquire {
 namespace {

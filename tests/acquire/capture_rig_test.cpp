@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
 
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::acquire {
 namespace {

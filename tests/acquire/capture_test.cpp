@@ -18,8 +18,8 @@
 
 #include "acquire/acquisition.h"
 #include "acquire/frame_sequence.h"
-#include "retarget/vector_curve_builder.h"
-#include "retarget/scene.h"
+#include "retarget/method/vector_curve_builder.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::acquire {
 namespace {

@@ -10,7 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tests/acquire/synthetic_frames.h"
 
 namespace crowd::acquire {

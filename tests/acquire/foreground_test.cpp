@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tests/acquire/synthetic_frames.h"
 
 namespace crowd::acquire {

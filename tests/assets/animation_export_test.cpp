@@ -19,9 +19,9 @@
 #include "assets/bvh.h"
 #include "assets/bvh_skeleton.h"
 #include "assets/gltf_accessors.h"
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::assets {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "assets/bvh.h"
 #include "assets/kind_assets.h"
-#include "retarget/scene.h"
+#include "retarget/scene/scene.h"
 #include "tests/assets/bvh_test_files.h"
 #include "tests/support/scratch_folder.h"
 

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "assets/bvh.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tests/assets/bvh_test_files.h"
 
 namespace crowd::assets {

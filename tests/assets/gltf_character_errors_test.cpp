@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "assets/gltf_character.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tests/assets/gltf_test_model.h"
 
 namespace crowd::assets {

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "retarget/crowd.h"
+#include "retarget/scene/crowd.h"
 #include "tests/engine/gpu_test_support.h"
 
 namespace crowd::engine {

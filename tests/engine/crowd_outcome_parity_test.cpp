@@ -1,4 +1,4 @@
-// The GPU crowd's IK outcomes held to the CPU reference (retarget/crowd_motion.h), beyond the
+// The GPU crowd's IK outcomes held to the CPU reference (retarget/method/crowd_motion.h), beyond the
 // joint positions crowd_parity_test.cpp compares: every drive's IK status and iteration count
 // must be the CPU's exactly (except where a rounding step decides them, kBoundaryUlps below,
 // which is counted and printed), and each frame's statistics (FrameResult: chains solved, mean
@@ -26,9 +26,9 @@
 #include <gtest/gtest.h>
 
 #include "engine/crowd_renderer.h"
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/scene.h"
 #include "tests/engine/gpu_test_support.h"
 
 namespace {
@@ -83,7 +83,7 @@ std::uint64_t count_of(double fraction, std::uint64_t drives) {
 
 // Where float rounding alone decides an outcome, and only there, the GPU may differ from the
 // CPU reference:
-//   - The reach clamp puts a target exactly onto the reachable shell (retarget/reach.h), and the
+//   - The reach clamp puts a target exactly onto the reachable shell (retarget/method/reach.h), and the
 //     solvers classify it with strict comparisons against the same bounds (retarget/
 //     ik_two_bone.cpp: the bone lengths' shell and the hinge's; ik_chain.h: the bone lengths'
 //     shell, which also decides whether FABRIK stretches at once or iterates). A target that the
@@ -565,7 +565,7 @@ TEST(CrowdOutcomeParity, FabrikTargetsInsideTheMinimumReach) {
 }
 
 // Disabled: fails today. A target clamped exactly onto full extension is a rounding step from
-// the test that lets FABRIK stretch an unlimited chain at once (retarget/ik_chain.h: distance
+// the test that lets FABRIK stretch an unlimited chain at once (retarget/ik/ik_chain.h: distance
 // ≥ max_reach); where the CPU stretches (error ~1e-7 m, no iteration) the GPU may iterate to its
 // cap and end about 1 mm short with the elbow 1.5 cm away, or the other way round. The solve is
 // discontinuous there, so parity cannot hold until both sides decide with a tolerance (as the

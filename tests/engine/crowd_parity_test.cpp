@@ -1,4 +1,4 @@
-// The GPU crowd held to the CPU reference (retarget/crowd_motion.h): for every skeleton kind and
+// The GPU crowd held to the CPU reference (retarget/method/crowd_motion.h): for every skeleton kind and
 // each solver path (analytic two-bone, FABRIK with hinge limits, FABRIK with cone limits on
 // chains of 2 to 16 links), at least 1,000 characters over several frames, every joint the GPU
 // places lies within 1e-4 × the character's chain length of the CPU's, effector errors agree to
@@ -16,9 +16,9 @@
 #include <gtest/gtest.h>
 
 #include "engine/crowd_renderer.h"
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/scene.h"
 #include "tests/engine/gpu_test_support.h"
 #include "tests/engine/shared_data.h"
 
@@ -32,7 +32,7 @@ using crowd::retarget::Scene;
 
 constexpr float kRelativeTolerance = 1e-4f;  // × the character's longest driven chain
 // A FABRIK chain held off its target by joint limits ends where the passes stop making progress
-// (retarget/ik_chain.h); float rounding (the GPU's trigonometry is not libm's) moves that point
+// (retarget/ik/ik_chain.h); float rounding (the GPU's trigonometry is not libm's) moves that point
 // a little. Such characters are held to this looser bound; every reached or two-bone chain, and
 // every character with no limited chain, to the one above. Measured worst: 1.6e-4 (tentacles).
 constexpr float kLimitedRelativeTolerance = 3e-4f;

@@ -8,10 +8,10 @@
 
 #include "engine/camera.h"
 #include "engine/crowd_renderer.h"
-#include "retarget/skeleton_geometry.h"
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/skeleton_geometry.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/input_error.h"
 #include "tests/engine/gpu_test_support.h"
 
 namespace {

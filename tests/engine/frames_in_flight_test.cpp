@@ -20,9 +20,9 @@
 
 #include "engine/commands.h"
 #include "engine/crowd_renderer.h"
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/scene.h"
 #include "tests/engine/gpu_test_support.h"
 
 namespace {

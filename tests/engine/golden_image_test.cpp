@@ -16,8 +16,8 @@
 
 #include "engine/crowd_renderer.h"
 #include "engine/png_file.h"
-#include "retarget/crowd.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/scene/scene.h"
 #include "tests/engine/gpu_test_support.h"
 #include "tests/engine/shared_data.h"
 #include "tests/engine/image_compare.h"

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/context.h"
-#include "retarget/scene.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::test {
 

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "engine/crowd_renderer.h"
-#include "retarget/crowd.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/scene/scene.h"
 #include "tests/engine/gpu_test_support.h"
 
 namespace {

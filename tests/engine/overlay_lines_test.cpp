@@ -5,8 +5,8 @@
 #include <glm/glm.hpp>
 
 #include "engine/overlay_lines.h"
-#include "retarget/crowd.h"
-#include "retarget/grid_mapping.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/grid_mapping.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "retarget/kind_asset.h"
+#include "retarget/scene/kind_asset.h"
 
 namespace crowd::test {
 

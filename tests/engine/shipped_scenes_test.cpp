@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "engine/crowd_renderer.h"
-#include "retarget/crowd.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/scene/scene.h"
 #include "tests/engine/gpu_test_support.h"
 #include "tests/engine/shared_data.h"
 

@@ -13,8 +13,8 @@
 #include "assets/kind_assets.h"
 #include "engine/camera.h"
 #include "engine/crowd_renderer.h"
-#include "retarget/crowd.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/scene/scene.h"
 #include "tests/engine/gpu_test_support.h"
 #include "tests/engine/shared_data.h"
 

@@ -12,7 +12,7 @@
 
 #include "engine/crowd_renderer.h"
 #include "engine/vulkan_error.h"
-#include "retarget/crowd.h"
+#include "retarget/scene/crowd.h"
 #include "tests/engine/gpu_test_support.h"
 
 namespace {

@@ -1,9 +1,9 @@
-// Fuzz target: the curve CSV reader (retarget/curve_csv.h), open and closed, and its promise that
+// Fuzz target: the curve CSV reader (retarget/scene/curve_csv.h), open and closed, and its promise that
 // write_curve_csv gives text that reads back to the same curve, bit for bit.
 #include <bit>
 #include <cstdint>
 
-#include "retarget/curve_csv.h"
+#include "retarget/scene/curve_csv.h"
 #include "tests/fuzz/fuzz_support.h"
 
 namespace {

@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 

@@ -1,4 +1,4 @@
-// Fuzz target: the scene reader (retarget/scene.h), with everything a scene reads besides itself.
+// Fuzz target: the scene reader (retarget/scene/scene.h), with everything a scene reads besides itself.
 // The scene is read as a builtin one ("builtin:fuzz.json"), so its curve, samples and skeleton
 // files are the shipped ones under scenes/ and nothing of the file system; its "bvh:" and "gltf:"
 // kinds are read from the data folder by assets/'s readers, as the `crowd` command reads them.
@@ -11,8 +11,8 @@
 #include <tuple>
 
 #include "assets/kind_assets.h"
-#include "retarget/kind_asset.h"
-#include "retarget/scene.h"
+#include "retarget/scene/kind_asset.h"
+#include "retarget/scene/scene.h"
 #include "tests/fuzz/fuzz_support.h"
 #include "tests/fuzz/skeleton_contract.h"
 

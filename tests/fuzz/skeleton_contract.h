@@ -1,4 +1,4 @@
-// The skeleton contract (retarget/skeleton.h) as the fuzz targets check it on every skeleton a
+// The skeleton contract (retarget/scene/skeleton.h) as the fuzz targets check it on every skeleton a
 // reader gives: joint 0 the only root, parents before children, names that tell joints apart
 // (chains and scenes find joints by name), radii > 0, chains that are parent-child paths, unit
 // poles and limit axes.
@@ -9,7 +9,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "retarget/skeleton.h"
+#include "retarget/scene/skeleton.h"
 #include "tests/fuzz/fuzz_support.h"
 
 namespace crowd::fuzz {

@@ -1,8 +1,8 @@
-// Fuzz target: the skeleton JSON reader (retarget/skeleton.h), the contract of what it gives, and
+// Fuzz target: the skeleton JSON reader (retarget/scene/skeleton.h), the contract of what it gives, and
 // the rest-pose queries every user of a skeleton makes first.
 #include <cstdint>
 
-#include "retarget/skeleton.h"
+#include "retarget/scene/skeleton.h"
 #include "tests/fuzz/fuzz_support.h"
 #include "tests/fuzz/skeleton_contract.h"
 

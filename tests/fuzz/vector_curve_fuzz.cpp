@@ -1,8 +1,8 @@
-// Fuzz target: the stored VectorCurve reader (retarget/vector_curve.h), and its promise that
+// Fuzz target: the stored VectorCurve reader (retarget/method/vector_curve.h), and its promise that
 // write_vector_curve_json takes every curve it gave and writes text that reads back to it.
 #include <cstdint>
 
-#include "retarget/vector_curve.h"
+#include "retarget/method/vector_curve.h"
 #include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

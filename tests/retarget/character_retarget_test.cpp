@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "retarget/character_retarget.h"
-#include "retarget/input_error.h"
+#include "retarget/method/character_retarget.h"
+#include "retarget/scene/input_error.h"
 
 namespace {
 

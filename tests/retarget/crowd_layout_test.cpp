@@ -1,4 +1,4 @@
-// The ring and random layouts of generate_crowd (retarget/crowd.h), and how the scene reads them.
+// The ring and random layouts of generate_crowd (retarget/scene/crowd.h), and how the scene reads them.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -8,10 +8,10 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/input_error.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::retarget {
 namespace {

@@ -1,4 +1,4 @@
-#include "retarget/crowd_motion.h"
+#include "retarget/method/crowd_motion.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,10 +11,10 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "retarget/crowd.h"
-#include "retarget/curve_mirror.h"
-#include "retarget/reach.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/curve_mirror.h"
+#include "retarget/method/reach.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::retarget {
 namespace {

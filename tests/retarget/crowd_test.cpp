@@ -1,4 +1,4 @@
-#include "retarget/crowd.h"
+#include "retarget/scene/crowd.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "retarget/curve_csv.h"
+#include "retarget/scene/curve_csv.h"
 
 #include <bit>
 #include <cstdint>
@@ -7,8 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "retarget/input_error.h"
-#include "retarget/physical_limits.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/physical_limits.h"
 #include "tests/retarget/curve_shapes.h"
 
 namespace crowd::retarget {

@@ -1,4 +1,4 @@
-#include "retarget/curve_mirror.h"
+#include "retarget/method/curve_mirror.h"
 
 #include <bit>
 #include <cstdint>
@@ -9,10 +9,10 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "retarget/curve_sampling.h"
-#include "retarget/grid_mapping.h"
-#include "retarget/motion_surface.h"
-#include "retarget/vector_curve.h"
+#include "retarget/method/curve_sampling.h"
+#include "retarget/method/grid_mapping.h"
+#include "retarget/method/motion_surface.h"
+#include "retarget/method/vector_curve.h"
 #include "tests/retarget/random_geometry.h"
 #include "tests/retarget/scene_test_support.h"
 

@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
 
-#include "retarget/curve_recorder.h"
-#include "retarget/input_error.h"
-#include "retarget/vector_curve_builder.h"
+#include "retarget/method/curve_recorder.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/method/vector_curve_builder.h"
 
 namespace {
 

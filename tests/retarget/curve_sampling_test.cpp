@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "retarget/curve_sampling.h"
-#include "retarget/input_error.h"
+#include "retarget/method/curve_sampling.h"
+#include "retarget/scene/input_error.h"
 
 namespace {
 

@@ -12,8 +12,8 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
-#include "retarget/curve.h"
-#include "retarget/curve_csv.h"
+#include "retarget/method/curve.h"
+#include "retarget/scene/curve_csv.h"
 
 namespace crowd::retarget::test {
 

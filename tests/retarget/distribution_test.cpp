@@ -1,4 +1,4 @@
-#include "retarget/distribution.h"
+#include "retarget/scene/distribution.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "retarget/random.h"
+#include "retarget/scene/random.h"
 
 namespace crowd::retarget {
 namespace {

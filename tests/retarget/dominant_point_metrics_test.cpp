@@ -1,11 +1,11 @@
-#include "retarget/dominant_point_metrics.h"
+#include "retarget/method/dominant_point_metrics.h"
 
 #include <cmath>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tests/retarget/curve_shapes.h"
 
 namespace crowd::retarget {

@@ -1,4 +1,4 @@
-#include "retarget/grid_mapping.h"
+#include "retarget/method/grid_mapping.h"
 
 #include <cmath>
 #include <cstdint>
@@ -14,8 +14,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
 
-#include "retarget/curve_scaling.h"
-#include "retarget/input_error.h"
+#include "retarget/method/curve_scaling.h"
+#include "retarget/scene/input_error.h"
 #include "tests/retarget/random_geometry.h"
 
 namespace crowd::retarget {

@@ -1,4 +1,4 @@
-#include "retarget/ik_ccd.h"
+#include "retarget/ik/ik_ccd.h"
 
 #include <cmath>
 #include <stdexcept>

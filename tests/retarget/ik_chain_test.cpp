@@ -1,4 +1,4 @@
-#include "retarget/ik_chain.h"
+#include "retarget/ik/ik_chain.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "retarget/direction_math.h"
-#include "retarget/ik_fabrik.h"
-#include "retarget/skeleton.h"
+#include "retarget/ik/direction_math.h"
+#include "retarget/ik/ik_fabrik.h"
+#include "retarget/scene/skeleton.h"
 #include "tests/retarget/ik_test_support.h"
 
 namespace crowd::retarget {

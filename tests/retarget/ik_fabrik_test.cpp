@@ -1,4 +1,4 @@
-#include "retarget/ik_fabrik.h"
+#include "retarget/ik/ik_fabrik.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "retarget/direction_math.h"
+#include "retarget/ik/direction_math.h"
 #include "tests/retarget/ik_test_support.h"
 
 namespace crowd::retarget {
@@ -159,7 +159,7 @@ TEST(Fabrik, LimitedRandomChainsMeetEveryLimitAndMostlyReach) {
   const int count = 300;
   const int reached = test::check_limited_chains(solve_fabrik, 1e-3f, 64, 8, count);
   // A solve ends at the first pass against a limit that brings the effector no closer
-  // (retarget/ik_chain.h, kStuckPasses): the price of a result that is a stable function of the
+  // (retarget/ik/ik_chain.h, kStuckPasses): the price of a result that is a stable function of the
   // input, which the GPU crowd's parity with this reference needs. Letting solves run through
   // such passes reached 260 of these 300 chains; stopping reaches 189. Below 180 is a regression.
   EXPECT_GE(reached, count * 6 / 10);

@@ -20,10 +20,10 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "retarget/character_retarget.h"
-#include "retarget/ik_ccd.h"
-#include "retarget/ik_fabrik.h"
-#include "retarget/ik_two_bone.h"
+#include "retarget/method/character_retarget.h"
+#include "retarget/ik/ik_ccd.h"
+#include "retarget/ik/ik_fabrik.h"
+#include "retarget/ik/ik_two_bone.h"
 #include "tests/retarget/ik_test_support.h"
 
 namespace crowd::retarget {

@@ -16,9 +16,9 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
-#include "retarget/direction_math.h"
-#include "retarget/ik_chain.h"
-#include "retarget/joint_limits.h"
+#include "retarget/ik/direction_math.h"
+#include "retarget/ik/ik_chain.h"
+#include "retarget/ik/joint_limits.h"
 
 namespace crowd::retarget {
 // Statuses by name in failure messages.
@@ -133,7 +133,7 @@ struct Similarity {
   }
 
   // The whole chain seen through this transform: a solve of the result equals this transform
-  // applied to a solve of `chain` (see retarget/ik_chain.h: local directions move with U).
+  // applied to a solve of `chain` (see retarget/ik/ik_chain.h: local directions move with U).
   TestChain chain(const TestChain& chain) const {
     TestChain out = chain;
     out.root = point(chain.root);

@@ -1,4 +1,4 @@
-#include "retarget/ik_two_bone.h"
+#include "retarget/ik/ik_two_bone.h"
 
 #include <array>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "retarget/joint_limits.h"
+#include "retarget/ik/joint_limits.h"
 #include "tests/retarget/ik_test_support.h"
 
 namespace crowd::retarget {

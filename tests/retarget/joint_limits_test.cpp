@@ -1,11 +1,11 @@
-#include "retarget/joint_limits.h"
+#include "retarget/ik/joint_limits.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "retarget/direction_math.h"
+#include "retarget/ik/direction_math.h"
 #include "tests/retarget/ik_test_support.h"
 
 namespace crowd::retarget {

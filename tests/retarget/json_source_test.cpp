@@ -1,4 +1,4 @@
-#include "retarget/json_source.h"
+#include "retarget/scene/json_source.h"
 
 #include <cstddef>
 #include <utility>
@@ -7,7 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::retarget {
 namespace {

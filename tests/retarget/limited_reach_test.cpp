@@ -1,4 +1,4 @@
-#include "retarget/limited_reach.h"
+#include "retarget/method/limited_reach.h"
 
 #include <cmath>
 #include <vector>
@@ -6,9 +6,9 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "retarget/ik_fabrik.h"
-#include "retarget/ik_two_bone.h"
-#include "retarget/skeleton.h"
+#include "retarget/ik/ik_fabrik.h"
+#include "retarget/ik/ik_two_bone.h"
+#include "retarget/scene/skeleton.h"
 
 namespace crowd::retarget {
 namespace {

@@ -18,8 +18,8 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "retarget/cusps.h"
-#include "retarget/vectorize.h"
+#include "retarget/method/cusps.h"
+#include "retarget/method/vectorize.h"
 #include "tests/retarget/curve_shapes.h"
 
 namespace crowd::retarget {

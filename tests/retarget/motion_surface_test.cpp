@@ -1,4 +1,4 @@
-#include "retarget/motion_surface.h"
+#include "retarget/method/motion_surface.h"
 
 #include <cmath>
 #include <cstdint>
@@ -13,7 +13,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tests/retarget/random_geometry.h"
 
 namespace crowd::retarget {

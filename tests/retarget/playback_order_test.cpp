@@ -1,9 +1,9 @@
-#include "retarget/playback_order.h"
+#include "retarget/method/playback_order.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tests/retarget/curve_shapes.h"
 
 namespace crowd::retarget {

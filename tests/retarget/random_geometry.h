@@ -12,7 +12,7 @@
 #include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 
-#include "retarget/vector_curve.h"
+#include "retarget/method/vector_curve.h"
 
 namespace crowd::test {
 

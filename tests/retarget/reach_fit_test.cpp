@@ -1,6 +1,6 @@
-// Fitting a target to the reach (retarget/reach_fit.h) and dropping unreachable targets
-// (retarget/reach_drop.h), on characters whose proportions push the scaled curve out of reach.
-#include "retarget/reach_fit.h"
+// Fitting a target to the reach (retarget/method/reach_fit.h) and dropping unreachable targets
+// (retarget/method/reach_drop.h), on characters whose proportions push the scaled curve out of reach.
+#include "retarget/method/reach_fit.h"
 
 #include <cmath>
 #include <vector>
@@ -8,10 +8,10 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "retarget/character_retarget.h"
-#include "retarget/curve_sampling.h"
-#include "retarget/reach_drop.h"
-#include "retarget/scene.h"
+#include "retarget/method/character_retarget.h"
+#include "retarget/method/curve_sampling.h"
+#include "retarget/method/reach_drop.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::retarget {
 namespace {

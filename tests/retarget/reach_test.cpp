@@ -1,4 +1,4 @@
-#include "retarget/reach.h"
+#include "retarget/method/reach.h"
 
 #include <cmath>
 #include <cstdint>
@@ -10,7 +10,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tests/retarget/random_geometry.h"
 
 namespace crowd::retarget {

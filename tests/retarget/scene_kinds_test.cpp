@@ -1,5 +1,5 @@
 // The mix of character kinds, explicit character lists and per-limb proportions of a scene's
-// "characters" section (retarget/scene.h, retarget/crowd.h).
+// "characters" section (retarget/scene/scene.h, retarget/scene/crowd.h).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -10,9 +10,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "retarget/crowd.h"
-#include "retarget/input_error.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/scene.h"
 #include "tests/retarget/scene_test_support.h"
 
 namespace crowd::retarget {

@@ -1,4 +1,4 @@
-// The "motion" and "overlays" sections of a scene (retarget/scene_motion.cpp): the one stored
+// The "motion" and "overlays" sections of a scene (retarget/scene/scene_motion.cpp): the one stored
 // curve, resolved next to the scene file, refitted on request, and what is drawn over the crowd.
 #include <algorithm>
 #include <string>
@@ -8,12 +8,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "retarget/crowd.h"
-#include "retarget/grid_mapping.h"
-#include "retarget/input_error.h"
-#include "retarget/motion_surface.h"
-#include "retarget/scene.h"
-#include "retarget/vector_curve.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/grid_mapping.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/method/motion_surface.h"
+#include "retarget/scene/scene.h"
+#include "retarget/method/vector_curve.h"
 #include "tests/retarget/scene_test_support.h"
 
 namespace crowd::retarget {

@@ -7,8 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "retarget/input_error.h"
-#include "retarget/scene.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/scene.h"
 #include "tests/retarget/scene_test_support.h"
 
 namespace crowd::retarget {

@@ -1,4 +1,4 @@
-#include "retarget/scene.h"
+#include "retarget/scene/scene.h"
 
 #include <fstream>
 #include <numbers>
@@ -10,9 +10,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
 
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::retarget {
 namespace {

@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "retarget/input_error.h"
-#include "retarget/scene.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::retarget::test {
 

@@ -1,4 +1,4 @@
-// Chains, joint limits, proportions and the shipped skeletons (retarget/skeleton.h).
+// Chains, joint limits, proportions and the shipped skeletons (retarget/scene/skeleton.h).
 #include <cmath>
 #include <string>
 
@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "retarget/direction_math.h"
-#include "retarget/input_error.h"
-#include "retarget/skeleton.h"
+#include "retarget/ik/direction_math.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/skeleton.h"
 
 namespace crowd::retarget {
 namespace {

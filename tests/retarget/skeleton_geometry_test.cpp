@@ -1,13 +1,13 @@
 // The renderers' skeleton geometry: which joints the coarse level keeps, the distant level's
 // capsule, and the culling sphere that must hold every pose.
-#include "retarget/skeleton_geometry.h"
+#include "retarget/scene/skeleton_geometry.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "retarget/crowd.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/scene/scene.h"
 
 namespace crowd::retarget {
 namespace {

@@ -1,4 +1,4 @@
-#include "retarget/skeleton.h"
+#include "retarget/scene/skeleton.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace crowd::retarget {
 namespace {

@@ -1,8 +1,8 @@
-// Target surfaces that are not scaled copies of the source (retarget/target_surface.h), and the
+// Target surfaces that are not scaled copies of the source (retarget/method/target_surface.h), and the
 // grid mapping onto them doing the paper's three cases for real (III.C): a node onto its node,
 // a/b = a1/b1 along a grid line (arc length on a sphere), and the B, E, B1, E1, v0 construction
 // inside a cell, held to independent computations on random non-similar grids.
-#include "retarget/target_surface.h"
+#include "retarget/method/target_surface.h"
 
 #include <cmath>
 #include <cstdint>
@@ -14,8 +14,8 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "retarget/curve_mirror.h"
-#include "retarget/input_error.h"
+#include "retarget/method/curve_mirror.h"
+#include "retarget/scene/input_error.h"
 #include "tests/retarget/random_geometry.h"
 
 namespace crowd::retarget {

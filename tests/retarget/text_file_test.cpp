@@ -1,6 +1,6 @@
 // Inputs that would hang or exhaust memory are refused before they are read: a FIFO (opening it
 // waits for a writer), a device, a folder. Regular files are read whole.
-#include "retarget/text_file.h"
+#include "retarget/scene/text_file.h"
 
 #include <filesystem>
 #include <fstream>
@@ -10,7 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tests/support/scratch_folder.h"
 
 namespace crowd::retarget {

@@ -1,4 +1,4 @@
-#include "retarget/vector_curve.h"
+#include "retarget/method/vector_curve.h"
 
 #include <bit>
 #include <charconv>
@@ -11,10 +11,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "retarget/float_text.h"
-#include "retarget/input_error.h"
-#include "retarget/vectorize.h"
-#include "retarget/physical_limits.h"
+#include "retarget/scene/float_text.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/method/vectorize.h"
+#include "retarget/scene/physical_limits.h"
 #include "tests/retarget/curve_shapes.h"
 #include "tests/support/scratch_folder.h"
 

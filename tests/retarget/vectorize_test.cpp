@@ -1,4 +1,4 @@
-#include "retarget/vectorize.h"
+#include "retarget/method/vectorize.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "retarget/dominant_point_metrics.h"
-#include "retarget/input_error.h"
+#include "retarget/method/dominant_point_metrics.h"
+#include "retarget/scene/input_error.h"
 #include "tests/retarget/curve_shapes.h"
 
 namespace crowd::retarget {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tools/cli_values.h"
 #include "tools/output_folder.h"
 

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "retarget/scene.h"
+#include "retarget/scene/scene.h"
 #include "tools/svg_canvas.h"
 
 namespace {

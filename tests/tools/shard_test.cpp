@@ -7,7 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 #include "tests/support/scratch_folder.h"
 #include "tools/file_checksum.h"
 #include "tools/render_stats.h"

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/viewer/input_script.h"
-#include "retarget/input_error.h"
+#include "retarget/scene/input_error.h"
 
 namespace {
 

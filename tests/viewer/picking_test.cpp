@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/viewer/picking.h"
-#include "retarget/crowd_motion.h"
+#include "retarget/method/crowd_motion.h"
 
 namespace {
 

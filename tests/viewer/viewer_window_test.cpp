@@ -19,9 +19,9 @@
 #include "engine/viewer/record_layout.h"
 #include "engine/viewer/viewer_app.h"
 #include "engine/viewer/window.h"
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/vector_curve.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/method/vector_curve.h"
 #include "tests/engine/gpu_test_support.h"
 #include "tests/engine/image_compare.h"
 

@@ -8,10 +8,10 @@
 
 #include "acquire/drawing_curve.h"
 #include "assets/bvh.h"
-#include "retarget/crowd.h"
-#include "retarget/crowd_motion.h"
-#include "retarget/input_error.h"
-#include "retarget/scene.h"
+#include "retarget/scene/crowd.h"
+#include "retarget/method/crowd_motion.h"
+#include "retarget/scene/input_error.h"
+#include "retarget/scene/scene.h"
 
 int main() {
   using namespace crowd;

@@ -273,7 +273,10 @@ void render_scene(const retarget::Scene& scene, const RenderOptions& options, co
   }
   OutputFolder output(folder);
   RenderOptions checked = options;
-  if (shard && !options.dump_poses.empty()) checked.dump_poses = (folder / options.dump_poses).string();
+  // A bare --dump-poses name goes into the output folder, as a bare --video name does; a path
+  // (./poses.csv, /tmp/poses.csv) is where it says.
+  if (!options.dump_poses.empty() && !std::filesystem::path(options.dump_poses).has_parent_path())
+    checked.dump_poses = (folder / options.dump_poses).string();
   if (shard) checked.video.clear();  // merge makes it
   check_render_outputs(checked, output);
   std::unique_ptr<PoseDump> dump;
@@ -415,7 +418,7 @@ Command add_render_command(CLI::App& app) {
   command->add_option("--characters", options->characters, "Override the scene's character count");
   command->add_option("--dump-poses", options->dump_poses,
                       "Write every character's joint positions and targets per frame (FILE.csv: CSV, else JSON lines; "
-                      "docs/pose_dump.md)");
+                      "docs/pose_dump.md; a bare name goes into the output folder, like --video's)");
   command->add_option("--curve", options->curve,
                       "Play this stored VectorCurve (.json, from crowd curve vectorize) instead of the scene's");
   command->add_option("--video", options->video,

@@ -11,7 +11,7 @@ set(CROWD_CLI_CASES
   render_rerun_replaces_frames render_killed_then_rerun bench_interrupted render_frames_identical
   bench_baselines_capture
   export_animation export_bad_paths
-  view_bad_input view_no_display view_screenshot view_record_script)
+  view_bad_input view_no_display view_screenshot view_record_script readme_synopses)
 foreach(name IN LISTS CROWD_CLI_CASES)
   add_test(NAME cli.${name}
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke.sh" "$<TARGET_FILE:crowd>" "${name}"

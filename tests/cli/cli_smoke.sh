@@ -139,8 +139,8 @@ PY
     expect_status "$(timeout 60 "$crowd" curve vectorize curve.csv -o pipe.json >stdout 2>stderr; echo $?)" 2
     expect_in stderr "pipe.json: is a FIFO"; [[ -p pipe.json ]] || fail "the FIFO was replaced"
     # A pose dump that could not be written is refused before the first frame, leaving nothing.
-    expect_status "$(run render -o frames --frames 0-1 --size 64x64 --dump-poses link.json)" 2
-    expect_in stderr "--dump-poses link.json: is a symbolic link"; expect_nothing_written frames
+    expect_status "$(run render -o frames --frames 0-1 --size 64x64 --dump-poses ./link.json)" 2
+    expect_in stderr "--dump-poses ./link.json: is a symbolic link"; expect_nothing_written frames
     [[ -L link.json ]] || fail "the link was replaced"
     # A dump naming an existing folder: refused before any frame renders (it used to fill the
     # output folder first).
@@ -150,11 +150,11 @@ PY
     expect_status "$(run curve vectorize mine.csv -o mine.csv)" 2; expect_in stderr "-o mine.csv: is the curve it reads itself"
     expect_status "$(run curve vectorize other_name.csv -o mine.csv)" 2; cmp -s mine.csv curve.csv || fail "the input curve was replaced"
     cp "$source/scenes/paper_arms.json" scene.json; cp -r "$source/scenes/curves" curves
-    expect_status "$(run render scene.json -o frames --frames 0-1 --size 64x64 --dump-poses scene.json)" 2
-    expect_in stderr "--dump-poses scene.json: is an input of this run"; expect_nothing_written frames
+    expect_status "$(run render scene.json -o frames --frames 0-1 --size 64x64 --dump-poses ./scene.json)" 2
+    expect_in stderr "--dump-poses ./scene.json: is an input of this run"; expect_nothing_written frames
     cmp -s scene.json "$source/scenes/paper_arms.json" || fail "the scene was replaced"
-    expect_status "$(run render -o frames --frames 0-1 --size 64x64 --dump-poses poses)" 2
-    expect_in stderr "--dump-poses poses: is a folder"; expect_nothing_written frames ;;
+    expect_status "$(run render -o frames --frames 0-1 --size 64x64 --dump-poses ./poses)" 2
+    expect_in stderr "--dump-poses ./poses: is a folder"; expect_nothing_written frames ;;
   too_many_characters)
     # The scene's limit is 10 000 000; the device's is lower: refused with the numbers, before
     # the output folder (or its parents) exist.
@@ -170,10 +170,10 @@ PY
     expect_status "$(VK_DRIVER_FILES=/nonexistent/icd.json run info)" 2 ;;
   dump_poses_jsonl)
     expect_status "$(run render -o out --frames 3-5 --size 64x64 --characters 7 --dump-poses poses.jsonl)" 0
-    [[ -s poses.jsonl ]] || fail "poses.jsonl missing"
+    [[ -s out/poses.jsonl ]] || fail "out/poses.jsonl missing: a bare dump name goes into the output folder"
     ls -A | grep -q 'tmp-' && fail "temporary files left"
     expect_in stdout "poses.jsonl"
-    python3 - poses.jsonl out/stats.json <<'PY' || fail "pose dump content"
+    python3 - out/poses.jsonl out/stats.json <<'PY' || fail "pose dump content"
 import json, math, sys
 lines = open(sys.argv[1]).read().splitlines()
 stats = json.load(open(sys.argv[2]))
@@ -214,7 +214,7 @@ JSON
     expect_status "$(run render mix.json -o out --dump-poses poses.csv)" 0
     expect_status "$(run render mix.json -o out2 --dump-poses poses.jsonl)" 0
     ls -A | grep -q 'tmp-' && fail "temporary files left"
-    python3 - poses.csv poses.jsonl "$source/scenes/skeletons/humanoid.json" <<'PY' || fail "CSV pose dump content"
+    python3 - out/poses.csv out2/poses.jsonl "$source/scenes/skeletons/humanoid.json" <<'PY' || fail "CSV pose dump content"
 import csv, json, math, sys
 rows = list(csv.reader(open(sys.argv[1], newline="")))
 assert rows[0] == "frame,character,kind,item,index,x,y,z,error,clamped,reach,case,qx,qy,qz,qw".split(","), rows[0]
@@ -250,7 +250,7 @@ PY
     # it for all at every frame, and no target clamped.
     expect_status "$(run render "$source/scenes/wall_writing.json" --validate --frames 0-89 --size 64x64 -o out \
       --dump-poses poses.jsonl)" 0
-    python3 - poses.jsonl "$source/scenes/wall_writing.json" <<'PY' || fail "wall writing pose dump"
+    python3 - out/poses.jsonl "$source/scenes/wall_writing.json" <<'PY' || fail "wall writing pose dump"
 import json, sys
 scene = json.load(open(sys.argv[2]))
 roots = [c["position"] for c in scene["characters"]["list"]]
@@ -454,7 +454,7 @@ PY
     [[ $(ls track | grep -c '^track_000[0-4][0-9].png$') -eq 48 ]] || fail "expected 48 annotated frames in track/"
     head -4 raw.csv | grep -qx '# model: arm2:arm' || fail "raw.csv names no model"
     grep -qx '# bone_lengths: 0.3,0.25' raw.csv || fail "raw.csv records no bone lengths"
-    python3 - raw.csv poses.jsonl <<'PY' || fail "the acquired curve is not the effector's path"
+    python3 - raw.csv capture/poses.jsonl <<'PY' || fail "the acquired curve is not the effector's path"
 import json, math, sys
 rows = [l.strip().split(",") for l in open(sys.argv[1]) if not l.startswith("#")]
 assert rows[0] == ["x", "y", "t"], rows[0]
@@ -695,6 +695,61 @@ PY
       expect_in stderr "nothing this run began writing was left behind"
       expect_only
     done ;;
+  readme_synopses)
+    # The README's synopsis of each command names exactly the options its --help lists (a
+    # synopsis that ends in "[... options]" abbreviates, and only its named options are checked).
+    python3 - "$crowd" "$source/README.md" <<'PY' || fail "README synopses and --help disagree"
+import re, subprocess, sys
+crowd, readme = sys.argv[1:3]
+text = open(readme).read()
+block = text.split("## The `crowd` command", 1)[1].split("```", 2)[1]
+synopses, current = [], None
+for line in block.splitlines():
+    if line.startswith("crowd "):
+        current = [line]
+        synopses.append(current)
+    elif line.startswith(" ") and current is not None:
+        current.append(line)
+problems, seen = [], set()
+grouped = {}
+for lines in synopses:
+    synopsis = " ".join(lines)
+    words = synopsis.split()
+    path = []
+    for w in words[1:]:
+        if not re.fullmatch(r"[a-z][a-z-]*", w): break
+        path.append(w)
+    grouped.setdefault(tuple(path), []).append(synopsis)
+synopses = [[" ".join(v)] for v in grouped.values()]  # a command's synopses together
+for lines in synopses:
+    synopsis = " ".join(lines)
+    words = synopsis.split()
+    path = []
+    for w in words[1:]:
+        if not re.fullmatch(r"[a-z][a-z-]*", w): break
+        path.append(w)
+    if not path or path[0] == "COMMAND": continue
+    key = tuple(path)
+    named = set(re.findall(r"(?<![\w-])(--[a-z][a-z-]*|-o)\b", synopsis))
+    out = subprocess.run([crowd, *path, "--help"], capture_output=True, text=True)
+    listed = set()
+    for line in out.stdout.splitlines():
+        m = re.match(r"\s+((?:-\w,)?--[a-z][a-z-]*|-\w)", line)
+        if m:
+            for name in m.group(1).split(","):
+                listed.add(name)
+    listed -= {"-h", "--help", "--version"}
+    if "-o" in listed or "--output" in listed: listed.discard("--output"); listed.add("-o")
+    named.discard("--help"); named.discard("--version")
+    for n in sorted(named - listed): problems.append(f"{' '.join(path)}: README names {n}, --help does not")
+    if "options]" not in synopsis:
+        for n in sorted(listed - named): problems.append(f"{' '.join(path)}: --help lists {n}, the README synopsis does not")
+    seen.add(key)
+for p in problems: print(p)
+assert not problems
+assert ("render",) in seen and ("merge",) in seen and ("bench",) in seen, seen
+PY
+    ;;
   render_frames_identical)
     # The same scene and frames give the same PNG bytes, run after run, though each frame is
     # encoded on a worker thread while the next one renders.
@@ -751,12 +806,12 @@ PY
     pid=$!
     for _ in $(seq 100); do [[ -n "$(ls -A out/.crowd-partial-$pid 2>/dev/null)" ]] && break; sleep 0.1; done
     kill -KILL $pid; wait $pid
-    [[ -d out/.crowd-partial-$pid && -f poses.jsonl.tmp-$pid ]] || fail "the killed run left no debris to clean: $(ls -A . out)"
+    [[ -d out/.crowd-partial-$pid && -f out/poses.jsonl.tmp-$pid ]] || fail "the killed run left no debris to clean: $(ls -A . out)"
     sleep 30 & alive=$!  # a process that is still running: its staging must survive
     mkdir out/.crowd-partial-$alive
     expect_status "$(run render -o out --frames 0-1 --size 160x90 --dump-poses poses.jsonl)" 0
     kill $alive
-    [[ ! -e out/.crowd-partial-$pid && ! -e poses.jsonl.tmp-$pid ]] || fail "the killed run's debris is still there: $(ls -A . out)"
+    [[ ! -e out/.crowd-partial-$pid && ! -e out/poses.jsonl.tmp-$pid ]] || fail "the killed run's debris is still there: $(ls -A . out)"
     [[ -d out/.crowd-partial-$alive ]] || fail "the staging folder of a live process was removed" ;;
   bench_interrupted)
     # Ctrl-C during another long command (here between benchmark points): exit 130, one line,
@@ -790,7 +845,7 @@ PY
     [[ -s crowd.glb && -s f/frame_00003.png ]] || fail "crowd.glb or the frames missing"
     ls -A . f | grep -q 'tmp-\|crowd-partial' && fail "temporary files left"
     expect_in stdout "bvh:        2 files in bvh/"; expect_in stdout "gltf:       crowd.glb"
-    python3 - bvh poses.jsonl crowd.glb <<'PY' || fail "exported motion"
+    python3 - bvh f/poses.jsonl crowd.glb <<'PY' || fail "exported motion"
 import json, math, struct, sys
 def matmul(a, b): return [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
 def apply(m, v): return [sum(m[i][k] * v[k] for k in range(3)) for i in range(3)]

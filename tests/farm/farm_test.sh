@@ -17,7 +17,6 @@ job=(--characters 60 --size 160x90 --frames 0-7)
 # The reference: one process renders the whole job.
 single() {  # FOLDER DUMP
   expect_status "$(run render "$scene" "${job[@]}" -o "$1" --dump-poses "$2")" 0
-  mv "$2" "$1/"
 }
 # Every frame and the dump of FOLDER are byte-identical to REFERENCE's; stats.json agrees on what
 # is not a time.
@@ -120,7 +119,6 @@ PY
     fi
     # Character shards: JSON lines this time; no frames.
     expect_status "$(run render "$scene" "${job[@]}" -o single-json --dump-poses poses.jsonl)" 0
-    mv poses.jsonl single-json/
     for i in 0 1 2 3; do
       expect_status "$(run render "$scene" "${job[@]}" -o characters --shard $i/4 --shard-by characters --dump-poses poses.jsonl)" 0
     done
@@ -227,7 +225,7 @@ PY
     expect_status "$(run render "$scene" "${job[@]}" -o bad --shard 0/2 --shard-by characters --video a.mp4)" 2; expect_in stderr "character shards render no frames"
     expect_status "$(run render "$scene" "${job[@]}" -o bad --shard 0/2 --export-bvh bvh)" 2; expect_in stderr "not merged across shards"
     expect_status "$(run render "$scene" "${job[@]}" -o bad --shard 0/2 --dump-poses a.mp4 --video a.mp4)" 2; expect_in stderr "is also the --dump-poses output"
-    expect_status "$(run render "$scene" "${job[@]}" -o bad --dump-poses bad/a.mp4 --video a.mp4)" 2; expect_in stderr "is also the --dump-poses output"
+    expect_status "$(run render "$scene" "${job[@]}" -o bad --dump-poses a.mp4 --video a.mp4)" 2; expect_in stderr "is also the --dump-poses output"
     [[ ! -e bad ]] || fail "a refused shard wrote bad/"
     expect_status "$(run merge nothing-here)" 2; expect_in stderr "nothing-here: not a folder"
     mkdir empty; expect_status "$(run merge empty)" 2; expect_in stderr "no shards to merge" ;;

@@ -8,7 +8,7 @@ rm -rf "$scratch"; mkdir -p "$scratch"; cd "$scratch" || exit 1
 fail() { echo "FAIL (install): $*"; exit 1; }
 
 cmake --install "$build" --prefix "$scratch/prefix" >install.log 2>&1 || { cat install.log; fail "cmake --install"; }
-for f in bin/crowd lib/libcrowd_retarget.a include/retarget/crowd_motion.h include/assets/bvh.h \
+for f in bin/crowd lib/libcrowd_retarget.a include/retarget/method/crowd_motion.h include/assets/bvh.h \
          lib/cmake/VectorCrowd/VectorCrowdConfig.cmake lib/cmake/VectorCrowd/VectorCrowdConfigVersion.cmake; do
   [[ -e "prefix/$f" ]] || fail "prefix/$f was not installed"
 done

@@ -135,6 +135,20 @@ UniqueHandle<VkPipeline> create_graphics_pipeline(const Context& context, const 
   return {context.device(), pipeline, vkDestroyPipeline};
 }
 
+UniqueHandle<VkDescriptorPool> create_descriptor_pool(const Context& context, std::span<const VkDescriptorPoolSize> sizes,
+                                                      std::uint32_t max_sets, const std::string& debug_name) {
+  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pool_info.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+  pool_info.maxSets = max_sets;
+  pool_info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
+  pool_info.pPoolSizes = sizes.data();
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  CROWD_VK(vkCreateDescriptorPool(context.device(), &pool_info, nullptr, &pool));
+  UniqueHandle<VkDescriptorPool> owned{context.device(), pool, vkDestroyDescriptorPool};
+  context.name(pool, debug_name);
+  return owned;
+}
+
 OwnedDescriptorSet create_descriptor_set(const Context& context, VkDescriptorSetLayout layout,
                                          std::span<const BufferBinding> bindings, const std::string& debug_name) {
   std::vector<VkDescriptorPoolSize> sizes;
@@ -145,15 +159,8 @@ OwnedDescriptorSet create_descriptor_set(const Context& context, VkDescriptorSet
     else
       ++same->descriptorCount;
   }
-  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool_info.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;  // see ~OwnedDescriptorSet
-  pool_info.maxSets = 1;
-  pool_info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
-  pool_info.pPoolSizes = sizes.data();
-  VkDescriptorPool pool = VK_NULL_HANDLE;
-  CROWD_VK(vkCreateDescriptorPool(context.device(), &pool_info, nullptr, &pool));
-  UniqueHandle<VkDescriptorPool> owned_pool{context.device(), pool, vkDestroyDescriptorPool};
-  context.name(pool, debug_name + ".pool");
+  UniqueHandle<VkDescriptorPool> owned_pool = create_descriptor_pool(context, sizes, 1, debug_name + ".pool");
+  const VkDescriptorPool pool = owned_pool.get();
 
   VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   info.descriptorPool = pool;

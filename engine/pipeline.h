@@ -59,6 +59,12 @@ class OwnedDescriptorSet {
   UniqueHandle<VkDescriptorPool> pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
 };
+
+// A descriptor pool for `max_sets` sets of `sizes`, named `debug_name`. Sets may be freed one by
+// one (FREE_DESCRIPTOR_SET), which every owner here does before the pool goes.
+UniqueHandle<VkDescriptorPool> create_descriptor_pool(const Context& context, std::span<const VkDescriptorPoolSize> sizes,
+                                                      std::uint32_t max_sets, const std::string& debug_name);
+
 OwnedDescriptorSet create_descriptor_set(const Context& context, VkDescriptorSetLayout layout,
                                          std::span<const BufferBinding> bindings, const std::string& debug_name);
 

@@ -178,15 +178,10 @@ SkinnedMeshes::SkinnedMeshes(const Context& context, const retarget::Scene& scen
                                                      VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   set_layout_ = create_descriptor_set_layout(context, std::span(&texture_binding, 1), "crowd.mesh_set_layout");
   const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, static_cast<std::uint32_t>(kinds_.size())};
-  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool_info.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;  // see ~SkinnedMeshes
-  pool_info.maxSets = static_cast<std::uint32_t>(kinds_.size());
-  pool_info.poolSizeCount = 1;
-  pool_info.pPoolSizes = &size;
-  VkDescriptorPool pool = VK_NULL_HANDLE;
-  CROWD_VK(vkCreateDescriptorPool(context.device(), &pool_info, nullptr, &pool));
-  pool_ = {context.device(), pool, vkDestroyDescriptorPool};
-  context.name(pool, "crowd.mesh_descriptor_pool");
+  // Sets freed before the pool: see ~SkinnedMeshes.
+  pool_ = create_descriptor_pool(context, std::span(&size, 1), static_cast<std::uint32_t>(kinds_.size()),
+                                 "crowd.mesh_descriptor_pool");
+  const VkDescriptorPool pool = pool_.get();
   for (std::size_t m = 0; m < kinds_.size(); ++m) {
     const VkDescriptorSetLayout layout = set_layout_.get();
     VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};

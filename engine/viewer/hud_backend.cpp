@@ -7,6 +7,7 @@
 #include <backends/imgui_impl_vulkan.h>
 
 #include "engine/commands.h"
+#include "engine/pipeline.h"
 #include "engine/vulkan_error.h"
 
 namespace crowd::engine::viewer {
@@ -22,15 +23,7 @@ HudBackend::HudBackend(const Context& context, Window& window, VkRenderPass rend
     : context_(context) {
   // The font atlas is the only image the HUD samples.
   const std::array<VkDescriptorPoolSize, 1> sizes{{{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4}}};
-  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool_info.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-  pool_info.maxSets = 4;
-  pool_info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
-  pool_info.pPoolSizes = sizes.data();
-  VkDescriptorPool pool = VK_NULL_HANDLE;
-  CROWD_VK(vkCreateDescriptorPool(context.device(), &pool_info, nullptr, &pool));
-  pool_ = {context.device(), pool, vkDestroyDescriptorPool};
-  context.name(pool, "viewer.hud_descriptors");
+  pool_ = create_descriptor_pool(context, sizes, 4, "viewer.hud_descriptors");
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -46,7 +39,7 @@ HudBackend::HudBackend(const Context& context, Window& window, VkRenderPass rend
   info.Device = context.device();
   info.QueueFamily = context.queue_family();
   info.Queue = context.queue();
-  info.DescriptorPool = pool;
+  info.DescriptorPool = pool_.get();
   info.MinImageCount = 2;
   info.ImageCount = image_count;
   info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;

@@ -3,10 +3,14 @@
 # glfw and PkgConfig::IMGUI are found in the top-level CMakeLists.txt.
 
 add_library(crowd_viewer STATIC
+  frame_timing.cpp
   hud_backend.cpp
+  hud_parameters.cpp
   input_script.cpp
   orbit_camera.cpp
+  picked_character.cpp
   picking.cpp
+  playback_clock.cpp
   presenter.cpp
   record_layout.cpp
   swapchain.cpp

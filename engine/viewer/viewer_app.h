@@ -1,6 +1,8 @@
-// `crowd view`: the real-time viewer. One object owns the scene being edited, its crowd, the
-// GPU renderer, the window's presenter and HUD, the orbit camera, the playback clock, the picked
-// character and the Fig. 9 recorder, and runs the frame loop:
+// `crowd view`: the real-time viewer. The app is the loop that wires its parts: the scene being
+// edited, its crowd and the GPU renderer, the window's presenter and HUD backend, the orbit
+// camera, the playback clock (playback_clock.h), the frame timing (frame_timing.h), the picked
+// character (picked_character.h), the HUD's parameters (hud_parameters.h) and the Fig. 9
+// recording session (recording_session.h). Once a frame:
 //
 //   events (window or script) → camera / playback / pick / record → acquire → crowd frame into the
 //   offscreen target → blit to the swapchain image → HUD pass → (screenshot) → present
@@ -22,13 +24,17 @@
 
 #include "engine/context.h"
 #include "engine/crowd_renderer.h"
+#include "engine/viewer/frame_timing.h"
 #include "engine/viewer/hud_backend.h"
+#include "engine/viewer/hud_parameters.h"
 #include "engine/viewer/input_script.h"
 #include "engine/viewer/orbit_camera.h"
+#include "engine/viewer/picked_character.h"
+#include "engine/viewer/playback_clock.h"
 #include "engine/viewer/presenter.h"
+#include "engine/viewer/recording_session.h"
 #include "engine/viewer/window.h"
 #include "retarget/scene/crowd.h"
-#include "retarget/method/curve_recorder.h"
 #include "retarget/scene/scene.h"
 #include "retarget/method/vector_curve_builder.h"
 
@@ -107,16 +113,18 @@ class ViewerApp {
   void revectorize();
   void install_curve(retarget::BuiltVectorCurve built, const std::optional<retarget::RawCurve>& samples,
                      const std::string& source);
-  retarget::VectorCurveOptions vectorize_options() const;  // the HUD's k, threshold and D
   void save_curve();
-  void step(float frames);
   void sample_picked();
   void time_passes();
   void reset_picked_facts();  // ratios from the current renderer, statistics from zero
+  // The loop's parts, in the order run() calls them once a frame.
+  void apply_pending_edits();           // what the HUD asked for last frame, between frames
+  void handle_events(std::size_t& next_event);  // window or script; stops at a rebuilding edit
+  void follow_or_record();              // record mode: sample the pointer, or play the curve
+  bool draw_frame();                    // false: no swapchain image (resized or minimised)
   bool over_hud(glm::vec2 position) const;
   void draw_hud();
   void draw_model_overlay();
-  float clock_seconds() const;
   // The window's size in window coordinates, the units of every pointer position (GLFW's and
   // ImGui's), read once a frame; framebuffer pixels may differ on a scaled display.
   glm::vec2 viewport() const;
@@ -133,60 +141,34 @@ class ViewerApp {
   Mouse mouse_;
   std::string status_;  // last message shown in the HUD (errors of edits, saved files)
   std::optional<retarget::Scene> scene_backup_;  // before an edit, to undo one the crowd refuses
-  // The distributions while a HUD slider edits them (the scene changes on release).
-  struct DistributionEdit {
-    retarget::Distribution scale;
-    std::vector<retarget::LimbGroup> limbs;
-  };
-  std::optional<DistributionEdit> hud_distributions_;
   std::vector<int> scene_overlay_characters_;    // the scene's own overlay selection
   bool press_on_hud_ = false;
   glm::vec4 hud_rect_{0.0f};  // x, y, width, height of the HUD panel as last drawn (window pixels)
   std::vector<InputEvent> carried_events_;  // not yet handled when an edit asked for a rebuild
   bool hud_visible_ = true;
-  bool pending_rebuild_ = false, pending_revectorize_ = false, pending_overlays_ = false;
-  bool pending_pass_timing_ = false;
+  // Edits asked for while a frame is recorded, applied before the next one.
+  struct PendingEdits {
+    bool rebuild = false;      // the crowd or its curve changed
+    bool revectorize = false;  // the HUD's k, threshold or D changed
+    bool overlays = false;     // an overlay toggle or the pick changed
+    bool pass_timing = false;  // the HUD asked for the compute passes' times
+  };
+  PendingEdits pending_;
   std::optional<std::array<double, 4>> pass_ms_;  // rest pose, mapping, IK, pose + instances
   std::optional<OrbitCamera> camera_before_record_;
-  std::chrono::steady_clock::time_point start_time_;
 
-  // Playback.
-  double scene_time_ = 0.0;
+  PlaybackClock clock_;
+  FrameTiming timing_;
+  PickedCharacter picked_;
   float last_frame_seconds_ = 0.0f;
   glm::vec2 view_size_{1.0f, 1.0f};
-  float speed_ = 1.0f;
-  bool paused_ = false;
   int presented_ = 0;
-  std::chrono::steady_clock::time_point last_frame_time_;
   std::array<bool, Presenter::kFramesInFlight> slot_valid_{};
-  FrameResult last_result_;
-  double frame_ms_smoothed_ = 0.0;
-  std::array<float, 120> frame_history_{};  // wall ms of the last frames, a ring
-  std::size_t frame_history_next_ = 0;
 
-  // Picking.
-  std::optional<int> picked_;
-  double picked_error_sum_ = 0.0, picked_error_max_ = 0.0;
-  int picked_samples_ = 0, picked_clamped_ = 0;
-  std::vector<float> picked_ratios_;  // bone-length ratio of each drive
-
-  // Overlays and vectorization parameters (HUD).
-  bool show_stored_ = true, show_cusps_ = true, show_mapped_ = true, show_grids_ = true, show_reach_ = false;
-  int k_ = 3;
-  float threshold_ = 0.25f;
-  float distance_ = 0.02f;
-
-  // Recording (Fig. 9).
-  bool record_mode_ = false;
-  std::unique_ptr<retarget::CurveRecorder> recorder_;
-  std::vector<glm::vec3> last_samples_;         // chain-root frame, the last recording
-  std::vector<glm::vec3> last_polyline_;        // its vectorized vertices
-  std::vector<bool> last_cusps_;
-  int requested_count_ = 0;
+  HudParameters hud_params_;
+  RecordingSession recording_;
 
   ViewerReport report_;
-  double compute_sum_ = 0.0, render_sum_ = 0.0, wall_sum_ = 0.0;
-  int timed_frames_ = 0;
 };
 
 }  // namespace crowd::engine::viewer

@@ -1,5 +1,6 @@
-# The viewer's window-free parts (camera, input scripts, picking): plain unit tests.
-add_executable(crowd_viewer_unit_tests orbit_camera_test.cpp input_script_test.cpp picking_test.cpp)
+# The viewer's window-free parts (camera, input scripts, picking, clock, timing, pick, HUD parameters):
+# plain unit tests.
+add_executable(crowd_viewer_unit_tests orbit_camera_test.cpp input_script_test.cpp picking_test.cpp viewer_parts_test.cpp)
 target_include_directories(crowd_viewer_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(crowd_viewer_unit_tests PRIVATE crowd_viewer glfw crowd_warnings GTest::gtest_main)
 gtest_discover_tests(crowd_viewer_unit_tests TEST_PREFIX "viewer.")

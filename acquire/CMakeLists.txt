@@ -1,5 +1,5 @@
 # The paper's acquisition (II.B.1): frames → background subtraction → Kalman tracking → a metric
-# RawCurve; curves from drawings. The only room that uses OpenCV (DESIGN.md §2); it depends on
+# RawCurve; curves from drawings. The only room that uses OpenCV (acquire/README.md); it depends on
 # retarget/ and never on engine/. Its entry points (acquisition.h, capture_rig.h,
 # drawing_curve.h, acquire_options.h) take no OpenCV types, so the command line does not see
 # OpenCV either; targets that use the other headers link CROWD_OPENCV_TARGETS themselves.

@@ -1,6 +1,6 @@
 # Other tools' formats: BVH motion in and out, glTF characters (skins, meshes) in and animation
 # out. Depends on retarget/ (and tinygltf, from Debian's libtinygltf-dev); used by tools/ and by
-# engine/ (meshes). retarget/ never includes it (DESIGN.md §2).
+# engine/ (meshes). retarget/ never includes it (retarget/README.md).
 file(GLOB assets_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 
 find_package(TinyGLTF REQUIRED)

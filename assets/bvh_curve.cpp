@@ -1,5 +1,5 @@
 // A mocap joint's track as the paper's initial motion curve (II.B.1). The curve is stored in the
-// standard model's chain-root frame (DESIGN.md), so the chain root's position is taken out; the
+// standard model's chain-root frame (retarget/method/curve.h), so the chain root's position is taken out; the
 // root's heading is taken out too, because a performer who turns while waving should give the
 // same wave, not a wave smeared around a circle.
 #include "assets/bvh_curve.h"

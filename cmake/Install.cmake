@@ -21,9 +21,42 @@ install(TARGETS crowd_retarget crowd_assets crowd_acquire crowd_builtin_data cro
         EXPORT VectorCrowdTargets
         ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
         INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
-foreach(room IN ITEMS retarget assets acquire)
-  install(DIRECTORY "${PROJECT_SOURCE_DIR}/${room}/" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/${room}"
-          FILES_MATCHING PATTERN "*.h")
+# The headers a consumer may include: every header of the three rooms except those that name
+# OpenCV or tinygltf, directly or through another of the rooms' headers. Those two libraries are
+# private to acquire/ and assets/ (their static libraries link them; their entry headers do not
+# include them), so a consumer needs neither's headers to compile.
+file(GLOB_RECURSE crowd_room_headers RELATIVE "${PROJECT_SOURCE_DIR}" CONFIGURE_DEPENDS
+     "${PROJECT_SOURCE_DIR}/retarget/*.h" "${PROJECT_SOURCE_DIR}/assets/*.h" "${PROJECT_SOURCE_DIR}/acquire/*.h")
+set(crowd_private_headers "")
+foreach(header IN LISTS crowd_room_headers)
+  file(STRINGS "${PROJECT_SOURCE_DIR}/${header}" names_library REGEX "#[ \t]*include[ \t]*[<\"](opencv2/|tiny_gltf)")
+  if(names_library)
+    list(APPEND crowd_private_headers "${header}")
+  endif()
+endforeach()
+set(crowd_grew TRUE)
+while(crowd_grew)
+  set(crowd_grew FALSE)
+  foreach(header IN LISTS crowd_room_headers)
+    if(header IN_LIST crowd_private_headers)
+      continue()
+    endif()
+    file(STRINGS "${PROJECT_SOURCE_DIR}/${header}" includes REGEX "#[ \t]*include[ \t]*\"")
+    foreach(private IN LISTS crowd_private_headers)
+      string(FIND "${includes}" "\"${private}\"" at)
+      if(NOT at EQUAL -1)
+        list(APPEND crowd_private_headers "${header}")
+        set(crowd_grew TRUE)
+        break()
+      endif()
+    endforeach()
+  endforeach()
+endwhile()
+foreach(header IN LISTS crowd_room_headers)
+  if(NOT header IN_LIST crowd_private_headers)
+    get_filename_component(folder "${header}" DIRECTORY)
+    install(FILES "${PROJECT_SOURCE_DIR}/${header}" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/${folder}")
+  endif()
 endforeach()
 install(EXPORT VectorCrowdTargets NAMESPACE VectorCrowd:: DESTINATION "${CROWD_CMAKE_PACKAGE_DIR}")
 

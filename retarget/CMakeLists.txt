@@ -1,4 +1,4 @@
-# The method itself, pure C++20: no Vulkan, GLFW or engine/ code may enter here (DESIGN.md §2).
+# The method itself, pure C++20: no Vulkan, GLFW or engine/ code may enter here (retarget/README.md).
 # The paper's steps: curves, cusps, vectorization, the mapping onto each character's surface,
 # the reach, and the per-character and per-crowd step the GPU is held to.
 set(retarget_method_sources

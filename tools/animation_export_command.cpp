@@ -12,6 +12,7 @@
 #include "retarget/method/crowd_motion.h"
 #include "retarget/scene/input_error.h"
 #include "tools/output_paths.h"
+#include "tools/cli_values.h"
 
 namespace crowd::tools {
 namespace {
@@ -34,15 +35,9 @@ IndexRange parse_characters(const std::string& text, int count) {
     message += why;
     return retarget::InputError(message);
   };
-  const auto parse = [](std::string_view part) -> std::optional<int> {
-    int value = 0;
-    const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
-    if (part.empty() || error != std::errc() || end != part.data() + part.size()) return std::nullopt;
-    return value;
-  };
   const std::size_t dash = text.find('-', 1);
-  const auto first = parse(std::string_view(text).substr(0, dash));
-  const auto last = dash == std::string::npos ? first : parse(std::string_view(text).substr(dash + 1));
+  const auto first = parse_integer(std::string_view(text).substr(0, dash));
+  const auto last = dash == std::string::npos ? first : parse_integer(std::string_view(text).substr(dash + 1));
   if (!first || !last) throw fail("got no such range");
   if (*first < 0 || *last >= count) throw fail("got indices outside the crowd");
   if (*last < *first) throw fail("got the last before the first");

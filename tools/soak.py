@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""tools/soak.py [--crowd PATH] [--minutes M] [--frames N] [-o DIR]: long runs, resident memory.
+"""tools/soak.py [--crowd PATH] [--minutes M] [--frame-count N] [-o DIR]: long runs, resident memory.
 
 Two soaks, each sampling the process's resident memory (VmRSS) once a second:
   view    `crowd view` under Xvfb for M minutes (default 10) replaying a script that, every
@@ -132,7 +132,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--crowd", default=str(SOURCE / "build" / "release" / "tools" / "crowd"))
     parser.add_argument("--minutes", type=float, default=10.0)
-    parser.add_argument("--frames", type=int, default=10000)
+    parser.add_argument("--frame-count", dest="frames", type=int, default=10000)
     parser.add_argument("-o", "--output", default="soak")
     parser.add_argument("--only", choices=["view", "render"])
     args = parser.parse_args()

@@ -135,7 +135,7 @@ Command add_view_command(CLI::App& app) {
   command->add_option("--present-mode", cli->present_mode, "fifo (vsync) | mailbox | immediate | fifo-relaxed")->capture_default_str();
   command->add_option("--size", cli->size, "Window size WxH (default: the scene's render size, at most 960x540 pixels on a software device such as lavapipe)");
   command->add_option("--frame-count", cli->frames, "Close after N presented frames (playback then steps 1/fps per frame)");
-  command->add_option("--screenshot", cli->screenshot, "Save the last presented frame (needs --frames) as this PNG");
+  command->add_option("--screenshot", cli->screenshot, "Save the last presented frame (needs --frame-count) as this PNG");
   command->add_option("--script", cli->script, "Replay input events from this file (format: engine/viewer/input_script.h, README)");
   command->add_option("--record-to", cli->record_to, "Where a recorded (or saved) curve is written")->capture_default_str();
   command->add_option("--characters", cli->characters, "Override the scene's character count");

@@ -1,5 +1,5 @@
 # The real-time viewer (`crowd view`): the only code that touches GLFW and Dear ImGui
-# (DESIGN.md). Dear ImGui comes from Debian's libimgui-dev, with its GLFW and Vulkan backends.
+# (engine/viewer/README.md). Dear ImGui comes from Debian's libimgui-dev, with its GLFW and Vulkan backends.
 # glfw and PkgConfig::IMGUI are found in the top-level CMakeLists.txt.
 
 add_library(crowd_viewer STATIC

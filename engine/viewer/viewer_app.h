@@ -11,7 +11,6 @@
 // new recording) rebuild the renderer between frames; overlay toggles rebuild only the lines.
 #pragma once
 #include <array>
-#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -48,7 +47,7 @@ struct ViewerOptions {
   std::filesystem::path record_path = "recorded_curve.json";  // where a recording is saved
   bool hud = true;
   // Frame-locked clock: every frame advances playback (and a recording's sample times) by
-  // 1 / fps of the scene, so a run is the same every time. On with --frame-count or --script.
+  // 1 / fps of the scene, so a run is the same every time. On with --frame-count.
   bool fixed_step = false;
   bool verbose = false;  // one line per rebuild and recording on stderr
   // Asked once a frame; true ends the loop as closing the window does (Ctrl-C in the terminal).
@@ -155,7 +154,6 @@ class ViewerApp {
   };
   PendingEdits pending_;
   std::optional<std::array<double, 4>> pass_ms_;  // rest pose, mapping, IK, pose + instances
-  std::optional<OrbitCamera> camera_before_record_;
 
   PlaybackClock clock_;
   FrameTiming timing_;

@@ -1,5 +1,5 @@
 // The viewer's GLFW window: creation, its Vulkan surface, and its events as InputEvents. The
-// only place besides the HUD backend that touches GLFW (DESIGN.md).
+// only place besides the HUD backend that touches GLFW (engine/viewer/README.md).
 #pragma once
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
 // RawCurve: the captured motion of one end effector (paper II.B.1, "the initial motion curve"),
 // before anything is extracted from it. Offline data: built once, then read-only.
 //
-// Contract: points are in metres in the standard model's chain-root frame (DESIGN.md: curves are
+// Contract: points are in metres in the standard model's chain-root frame (the project's convention: curves are
 // stored in the standard model's chain-root frame), +Y up. A 2D curve has z == 0 for every point
 // and lies in the chain-root frame's XY plane. Times are in seconds, strictly increasing.
 // A closed curve's last point connects back to its first (the first point is not repeated).

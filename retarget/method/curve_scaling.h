@@ -64,7 +64,7 @@ struct Placement {
 struct PlacementInput {
   float ratio = 1.0f;                 // from bone_length_ratio
   glm::vec3 curve_start{0.0f};        // curve frame
-  glm::vec3 standard_root{0.0f};      // curve frame; the origin by DESIGN.md's convention
+  glm::vec3 standard_root{0.0f};      // curve frame; the origin by the curve convention (curve.h)
   glm::vec3 target_root{0.0f};        // target frame
   // Target frame: the target's end effector in the pose the curve starts from (its rest pose
   // when the standard model started from rest).

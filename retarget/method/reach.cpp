@@ -11,13 +11,13 @@
 
 #include "retarget/ik/direction_math.h"
 #include "retarget/scene/input_error.h"
+#include "retarget/method/finite.h"
 
 namespace crowd::retarget {
 
 ReachLimits chain_reach(std::span<const float> bone_lengths, glm::vec3 root) {
   if (bone_lengths.empty()) throw InputError("reach: the chain has no bones");
-  if (!std::isfinite(root.x) || !std::isfinite(root.y) || !std::isfinite(root.z))
-    throw InputError("reach: root: expected finite coordinates");
+  if (!finite(root)) throw InputError("reach: root: expected finite coordinates");
   double total = 0.0;
   double longest = 0.0;
   for (std::size_t i = 0; i < bone_lengths.size(); ++i) {

@@ -23,7 +23,7 @@ struct BuiltVectorCurve {
   Vectorization vectorization;  // how the raw samples were used (for metrics and plots)
 };
 
-// The standard model's chain root is the origin of the curve's frame (DESIGN.md). Throws
+// The standard model's chain root is the origin of the curve's frame (retarget/method/curve.h). Throws
 // InputError for bad parameters (naming them) or a curve that cannot be vectorized.
 BuiltVectorCurve build_vector_curve(const RawCurve& raw, const VectorCurveOptions& options);
 

@@ -11,6 +11,7 @@
 #include "retarget/scene/input_error.h"
 #include "retarget/scene/physical_limits.h"
 #include "retarget/scene/text_file.h"
+#include "retarget/method/finite.h"
 
 namespace crowd::retarget {
 namespace {
@@ -262,7 +263,7 @@ std::string write_curve_csv(const RawCurve& curve, std::span<const std::string> 
   out += three_d ? "x,y,z,t\n" : "x,y,t\n";
   for (std::size_t i = 0; i < curve.points.size(); ++i) {
     const glm::vec3& p = curve.points[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(curve.times[i]))
+    if (!finite(p) || !std::isfinite(curve.times[i]))
       throw InputError("curve CSV: sample " + std::to_string(i) + ": expected finite coordinates and time");
     out += float_text(p.x) + ',' + float_text(p.y) + ',';
     if (three_d) out += float_text(p.z) + ',';

@@ -5,8 +5,8 @@
 set -u
 root="$1"
 status=0
-if hits=$(grep -nE '\.\./shared' "$root/README.md" "$root"/docs/*.md); then
-  echo "user docs must not point outside the repository (../shared); name the data folder (CROWD_DATA_DIR):"
+if hits=$(grep -nE '\.\./shared|DESIGN\.md' "$root/README.md" "$root"/docs/*.md); then
+  echo "user docs must not point outside the repository (../shared, DESIGN.md); name the data folder (CROWD_DATA_DIR) or a folder README:"
   echo "$hits"
   status=1
 fi

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The rooms' include rules (DESIGN.md section 2): retarget/ includes no Vulkan, GLFW, OpenCV,
+# The rooms' include rules (the folder READMEs): retarget/ includes no Vulkan, GLFW, OpenCV,
 # tinygltf, engine/, acquire/ or assets/; acquire/ no Vulkan, GLFW or engine/; assets/ no Vulkan,
 # GLFW, OpenCV, engine/ or acquire/; only acquire/ (and the tests and benchmarks of it) include
 # OpenCV; only assets/ includes tinygltf; only engine/viewer/ includes GLFW or Dear ImGui. Prints
@@ -8,7 +8,7 @@ set -u
 root="$1"
 status=0
 if hits=$(grep -rnE '#\s*include\s*[<"](vulkan/|GLFW/|engine/|acquire/|assets/|opencv2/|tiny_gltf|volk)' "$root/retarget"); then
-  echo "retarget/ must not include Vulkan, GLFW, OpenCV, tinygltf, engine/, acquire/ or assets/ (DESIGN.md section 2):"
+  echo "retarget/ must not include Vulkan, GLFW, OpenCV, tinygltf, engine/, acquire/ or assets/ (retarget/README.md):"
   echo "$hits"
   status=1
 fi

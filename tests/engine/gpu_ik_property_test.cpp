@@ -24,6 +24,7 @@
 #include "retarget/scene/crowd.h"
 #include "retarget/ik/ik_chain.h"
 #include "retarget/scene/scene.h"
+#include "retarget/method/finite.h"
 #include "tests/engine/gpu_test_support.h"
 
 namespace {
@@ -166,7 +167,7 @@ constexpr const char* kFabrikKinds = R"(
     {"skeleton": "zero_fore.json"}, {"skeleton": "dominant.json", "name": "dominant_drop", "reach": "drop"},
     {"skeleton": "humanoid", "chain": "left_arm", "mirror_chain": "right_arm"})";
 
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+using crowd::retarget::finite;
 
 struct PropertyReport {
   std::uint64_t targets = 0;

@@ -12,8 +12,11 @@ for f in bin/crowd lib/libcrowd_retarget.a include/retarget/method/crowd_motion.
          lib/cmake/VectorCrowd/VectorCrowdConfig.cmake lib/cmake/VectorCrowd/VectorCrowdConfigVersion.cmake; do
   [[ -e "prefix/$f" ]] || fail "prefix/$f was not installed"
 done
-# Nothing of the renderer's internals leaks into the installed headers.
+# Nothing of the renderer's internals leaks into the installed headers, nor any header that names
+# OpenCV or tinygltf (private to acquire/ and assets/).
 [[ ! -e prefix/include/engine && ! -e prefix/include/shaders ]] || fail "engine/ or shaders/ headers were installed"
+if hits=$(grep -rlE '#\s*include\s*[<"](opencv2/|tiny_gltf)' prefix/include); then fail "installed headers name OpenCV or tinygltf: $hits"; fi
+[[ -e prefix/include/acquire/drawing_curve.h && ! -e prefix/include/acquire/foreground.h ]] || fail "acquire's entry headers"
 "$scratch/prefix/bin/crowd" --version | grep -q '^crowd ' || fail "the installed crowd does not run"
 
 # The consumer sees the installed tree only: not the source tree, not the build tree.
@@ -27,4 +30,5 @@ cmake --build consumer-build >build.log 2>&1 || { cat build.log; fail "building 
 cat run.log
 grep -q "^retarget: 21 joints posed, 2 chains" run.log || fail "the consumer's retarget line"
 grep -q "no-such-drawing.png" run.log || fail "the consumer's acquire line"
+[[ -x consumer-build/every_header ]] || fail "the every-header check was not built"
 echo "PASS (install)"

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "retarget/method/vector_curve.h"
+#include "retarget/method/finite.h"
 
 namespace crowd::test {
 
@@ -43,7 +44,7 @@ inline retarget::SourceGrid chart_grid(int columns, int rows, float u0, float u1
   return g;
 }
 
-inline bool finite(glm::vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+using retarget::finite;
 
 inline void expect_near(glm::vec3 actual, glm::vec3 expected, float tolerance) {
   EXPECT_NEAR(actual.x, expected.x, tolerance);

@@ -48,18 +48,27 @@ PY
 }
 
 # A one-node Slurm cluster for this case, stopped however the case ends.
+# Its state, spool and sockets live in a short folder of /tmp (a socket path holds 107 bytes, and
+# the build tree may be deep), linked from the scratch folder for a look after a failure.
 cluster() {
   local conf status
-  conf="$(bash "$source/tests/farm/slurm_cluster.sh" start "$scratch/cluster" 2>cluster.err)"; status=$?
-  [[ "$status" == 77 ]] && { cat cluster.err; exit 77; }
-  [[ "$status" == 0 ]] || { cat cluster.err; fail "the one-node Slurm cluster did not start"; }
-  trap 'bash "$source/tests/farm/slurm_cluster.sh" stop "$scratch/cluster"' EXIT
+  cluster_dir="$(mktemp -d /tmp/crowd-slurm.XXXXXX)" || fail "mktemp"
+  ln -sfn "$cluster_dir" "$scratch/cluster"
+  conf="$(bash "$source/tests/farm/slurm_cluster.sh" start "$cluster_dir" 2>cluster.err)"; status=$?
+  [[ "$status" == 77 ]] && { cat cluster.err; rm -rf "$cluster_dir"; exit 77; }
+  [[ "$status" == 0 ]] || { cat cluster.err; rm -rf "$cluster_dir"; fail "the one-node Slurm cluster did not start"; }
+  # Stopped however the case ends; its logs are kept only when the case failed.
+  trap 'status=$?; bash "$source/tests/farm/slurm_cluster.sh" stop "$cluster_dir"; ((status == 0)) && rm -rf "$cluster_dir"; exit $status' EXIT
   export SLURM_CONF="$conf"
 }
 # Waits (up to 240 s) until job ID has no task pending, running or completing.
 wait_job() {
   for _ in $(seq 1200); do
     [[ -z "$(squeue -h -j "$1" -t PD,R,CG,CF -o %i 2>/dev/null)" ]] && return 0
+    # A launch the node refused is requeued and held for ever: say so now, with slurmd's words.
+    if squeue -h -j "$1" -o %r 2>/dev/null | grep -q "launch failed"; then
+      squeue; grep -h error "$cluster_dir/log/slurmd.log" | tail -n 5; fail "job $1: the node could not launch it"
+    fi
     sleep 0.2
   done
   squeue; fail "job $1 did not finish within 240 s"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # tests/farm/slurm_cluster.sh start|stop DIR
 #
+# DIR must be short (Unix socket paths hold 107 bytes): the tests use mktemp -d /tmp/….
 # A real one-node Slurm cluster in DIR, for the farm tests: a munge key and daemon, a generated
 # slurm.conf (this machine as the only node, with its cores; free ports on loopback), slurmctld
 # and slurmd. Everything lives in DIR (state, spool, logs, pid files, the munge socket) and
@@ -39,6 +40,13 @@ done
 
 mkdir -p "$dir"/{state,spool,log,munge}
 dir="$(cd "$dir" && pwd)"
+# slurmd names a Unix socket per job step in its spool folder (spool/HOST_JOB.STEP, about 25
+# characters more), and a socket path holds at most 107 bytes: a deep folder fails every job
+# launch ("launch failed requeued held"). Refuse one here, saying so.
+if (( ${#dir} + 40 > 107 )); then
+  echo "slurm_cluster: $dir is too long for Slurm's sockets (${#dir} characters; keep it under 67): use a short folder such as one from mktemp -d /tmp/slurm.XXXXXX" >&2
+  exit 1
+fi
 chmod 700 "$dir/munge"
 # munge: a fresh key, its own socket; --force because it runs as root.
 head -c 1024 /dev/urandom > "$dir/munge/munge.key"

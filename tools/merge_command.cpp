@@ -18,7 +18,6 @@
 #include <optional>
 #include <regex>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,6 +25,7 @@
 
 #include "engine/atomic_file.h"
 #include "retarget/scene/input_error.h"
+#include "retarget/scene/text_file.h"
 #include "tools/cli_values.h"
 #include "tools/commands.h"
 #include "tools/exit_codes.h"
@@ -195,11 +195,8 @@ std::vector<LoadedShard> load_shards(const fs::path& folder) {
 }
 
 nlohmann::json read_json_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  nlohmann::json document = nlohmann::json::parse(text.str(), nullptr, false);
-  if (!in || document.is_discarded() || !document.is_object())
+  nlohmann::json document = nlohmann::json::parse(retarget::read_text_file(path, "stats.json"), nullptr, false);
+  if (document.is_discarded() || !document.is_object())
     throw retarget::InputError(path.string() + ": not a stats.json written by crowd render");
   return document;
 }
@@ -399,10 +396,12 @@ std::set<std::string> earlier_merge_outputs(const fs::path& folder) {
   std::set<std::string> names;
   std::error_code error;
   if (!fs::is_regular_file(fs::symlink_status(folder / "stats.json", error))) return names;
-  std::ifstream in(folder / "stats.json", std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  const nlohmann::json stats = nlohmann::json::parse(text.str(), nullptr, false);
+  nlohmann::json stats;
+  try {
+    stats = nlohmann::json::parse(retarget::read_text_file(folder / "stats.json", "stats.json"), nullptr, false);
+  } catch (const retarget::InputError&) {
+    return names;  // unreadable: nothing of an earlier merge to replace
+  }
   if (!stats.is_object() || !stats.contains("merged_outputs") || !stats.at("merged_outputs").is_array()) return names;
   for (const auto& name : stats.at("merged_outputs"))
     if (name.is_string() && bare_file_name(name.get<std::string>()) && name.get<std::string>() != "stats.json")

@@ -1,11 +1,10 @@
 #include "tools/shard_manifest.h"
 
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include "engine/atomic_file.h"
 #include "retarget/scene/input_error.h"
+#include "retarget/scene/text_file.h"
 #include "tools/file_checksum.h"
 
 namespace crowd::tools {
@@ -59,11 +58,8 @@ std::optional<ShardManifest> read_shard_manifest(const std::filesystem::path& fo
   // Never read through a link or from a pipe or device (opening a FIFO waits for a writer).
   if (!std::filesystem::is_regular_file(status))
     throw retarget::InputError(where + ": not a shard manifest (expected a regular file)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw retarget::InputError(where + ": cannot read the shard's manifest");
-  std::stringstream text;
-  text << in.rdbuf();
-  const nlohmann::json document = nlohmann::json::parse(text.str(), nullptr, false);
+  const nlohmann::json document =
+      nlohmann::json::parse(retarget::read_text_file(path, "the shard's manifest"), nullptr, false);
   if (document.is_discarded() || !document.is_object())
     throw retarget::InputError(where + ": not a shard manifest (malformed JSON)");
   if (!document.contains("format") || !document.at("format").is_string() || document.at("format").get<std::string>() != kFormat)

@@ -720,16 +720,9 @@ for lines in synopses:
         if not re.fullmatch(r"[a-z][a-z-]*", w): break
         path.append(w)
     grouped.setdefault(tuple(path), []).append(synopsis)
-synopses = [[" ".join(v)] for v in grouped.values()]  # a command's synopses together
-for lines in synopses:
-    synopsis = " ".join(lines)
-    words = synopsis.split()
-    path = []
-    for w in words[1:]:
-        if not re.fullmatch(r"[a-z][a-z-]*", w): break
-        path.append(w)
+for key, parts in grouped.items():  # a command's synopses together
+    synopsis, path = " ".join(parts), list(key)
     if not path or path[0] == "COMMAND": continue
-    key = tuple(path)
     named = set(re.findall(r"(?<![\w-])(--[a-z][a-z-]*|-o)\b", synopsis))
     out = subprocess.run([crowd, *path, "--help"], capture_output=True, text=True)
     listed = set()
